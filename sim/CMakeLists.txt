@@ -1,0 +1,15 @@
+# sim: the Kobuki in Box2D worlds, isolation of student code, monitors and grading (C++20, no Qt).
+find_package(box2d 2.4 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(ks_sim STATIC
+  src/diagnostic.cpp
+  src/resources.cpp
+  src/world.cpp
+)
+add_library(ks::sim ALIAS ks_sim)
+target_include_directories(ks_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
+target_compile_features(ks_sim PUBLIC cxx_std_20)
+target_link_libraries(ks_sim PUBLIC ks::nav PRIVATE box2d::box2d Eigen3::Eigen)
+target_compile_definitions(ks_sim PRIVATE KS_SOURCE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+ks_set_warnings(ks_sim)
