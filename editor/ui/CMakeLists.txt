@@ -1,0 +1,16 @@
+# editor/ui: ks::editor_ui - the QScintilla code editor (code/) and the statechart diagram editor (chart/).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport)
+find_package(QScintilla REQUIRED)
+add_library(ks_editor_ui STATIC editor_ui.cpp)
+add_library(ks::editor_ui ALIAS ks_editor_ui)
+set_target_properties(ks_editor_ui PROPERTIES AUTOMOC ON)
+target_compile_features(ks_editor_ui PUBLIC cxx_std_20)
+target_include_directories(ks_editor_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ks_editor_ui PUBLIC Qt6::Widgets QScintilla::QScintilla)
+ks_set_warnings(ks_editor_ui)
+# Each part lists its own sources (code/ by the IDE work, chart/ by the statechart work).
+foreach(part code chart)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake)
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+// Placeholder so ks_editor_ui has a source until code/ and chart/ add theirs.
