@@ -1,0 +1,10 @@
+# tests/fuzz: libFuzzer targets (KS_FUZZ, clang), one sub-folder per parser, each also a short ctest run.
+if(NOT KS_FUZZ)
+  return()
+endif()
+file(GLOB ks_fuzz_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(sub ${ks_fuzz_dirs})
+  if(IS_DIRECTORY ${sub} AND EXISTS ${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
