@@ -3,8 +3,12 @@ find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(ks_sim STATIC
+  src/debug_draw.cpp
   src/diagnostic.cpp
+  src/json.cpp
   src/resources.cpp
+  src/simulation.cpp
+  src/trace.cpp
   src/world.cpp
 )
 add_library(ks::sim ALIAS ks_sim)

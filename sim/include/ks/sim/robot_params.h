@@ -34,6 +34,11 @@ struct RobotParams {
     double stallCurrent_A = 1.5;          ///< wheel current when stalled
     double freeCurrent_A = 0.15;          ///< wheel current cruising
     double overCurrentAfter_s = 0.4;      ///< stalled longer than this sets the over-current flag
+    // ground contact
+    double tractionMu = 0.8;              ///< wheel-floor friction: caps the drive force at mu*m*g
+    double droppedWheelTraction = 0.3;    ///< share of a dropped wheel's speed that still moves the body
+    double cliffDropThreshold_m = 0.03;   ///< floor this far below the robot's plane reads as a cliff
+    double fallHeight_m = 0.05;           ///< the centre dropping this far at once is a fall
 };
 
 } // namespace ks::sim

@@ -13,11 +13,13 @@ extern "C" {
 
 namespace ks::sim {
 
+class DebugDraw;
+
 /** How a run is set up (everything that, with the world and the controller, fixes the trace). */
 struct SimConfig {
     KsProfile profile = KS_PROFILE_ROBOT;
     uint64_t seed = 1;
-    double physicsStep_s = 0.005;       ///< Box2D step
+    double physicsStep_s = 0.010;       ///< Box2D step (also cut at every 20 ms sensor packet)
     bool noise = true;                  ///< seeded sensor noise on/off
     /** Scripted presses; when empty and profile is cybersim, an automatic B0 pulse at 1.0 s. */
     std::vector<PressDef> presses;
@@ -53,8 +55,17 @@ public:
     const SimConfig &config() const;
     const TraceRow &lastRow() const;   ///< the row of the last tick (a start row before the first)
 
-    /** Draws the world and the robot in its current state. */
+    /** Draws the world (movable obstacles where they are now) and the robot in its current state. */
     void draw(DebugDraw &draw) const;
+
+    /** Current pose of every obstacle, in world order (movable ones move when pushed). */
+    std::vector<Pose> obstaclePoses() const;
+
+    /** The robot parameters in use (the world's, with its overrides). */
+    const RobotParams &params() const;
+
+    /** True once the robot's centre went beyond a floor edge (it no longer moves). */
+    bool fell() const;
 
 private:
     struct Impl;

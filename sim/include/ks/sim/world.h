@@ -19,7 +19,16 @@ struct Vec2 {
 /** A simple polygon, counter-clockwise, metres. */
 using Polygon = std::vector<Vec2>;
 
+// GCC's -Wshadow flags the scoped enumerator below against the Polygon alias (a false positive).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
+#endif
+/** Obstacle outline kind. */
 enum class ShapeKind { Box, Circle, Polygon };
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 /** An obstacle the bumpers can hit. */
 struct ObstacleDef {

@@ -1,0 +1,637 @@
+// simulation.cpp - the Kobuki model: differential drive in Box2D, 50 Hz sensor packets, the nav loop.
+//
+// Sections: setup (Box2D bodies from the world) | physics step (wheels, traction, contacts, stall,
+// falls) | sensor packet (bumpers, cliffs, drops, encoders, gyro, buttons, motors) |
+// accelerometer | tick (controller call + physics to the next call) | accessors.
+#include "ks/sim/simulation.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ks/kobuki.h"
+#include "ks/sim/debug_draw.h"
+#include "prng.h"
+#include "terrain.h"
+
+namespace ks::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGravity_m_s2 = 9.81;
+constexpr int64_t kPacketPeriod_us = 20000;      // the Kobuki streams feedback at 50 Hz
+constexpr double kObstacleFloorMu = 0.3;         // movable obstacles sliding on the floor
+constexpr double kBatteryDrain_V_per_h = 0.5;
+
+double wrapPi(double a)
+{
+    a = std::fmod(a + kPi, 2.0 * kPi);
+    if (a < 0)
+        a += 2.0 * kPi;
+    return a - kPi;
+}
+
+double wrap180(double d)
+{
+    d = std::fmod(d + 180.0, 360.0);
+    if (d < 0)
+        d += 360.0;
+    return d - 180.0;
+}
+
+template <typename T>
+T clampRound(double v)
+{
+    const double lo = static_cast<double>(std::numeric_limits<T>::min());
+    const double hi = static_cast<double>(std::numeric_limits<T>::max());
+    return static_cast<T>(std::lround(std::clamp(v, lo, hi)));
+}
+
+} // namespace
+
+double controlPeriod(KsProfile profile)
+{
+    return profile == KS_PROFILE_CYBERSIM ? KS_CYBERSIM_PERIOD_MS / 1000.0 : KS_ROBOT_PERIOD_MS / 1000.0;
+}
+
+struct Simulation::Impl {
+    WorldDef world;
+    SimConfig config;
+    RobotParams P;
+    Terrain terrain;
+    Prng rng;
+    KsLoop loop{};
+
+    b2World b2{b2Vec2(0.0f, 0.0f)};
+    b2Body *ground = nullptr;
+    b2Body *robot = nullptr;
+    std::vector<b2Body *> obstacleBodies;
+
+    int64_t t_us = 0;
+    int64_t period_us = 80000;
+    int64_t step_us = 10000;
+    int64_t nextPacket_us = kPacketPeriod_us;
+    uint32_t ticks = 0;
+
+    // wheels (m/s and m of travel), noise constants drawn once from the seed
+    double wheelL = 0.0, wheelR = 0.0;
+    double targetL = 0.0, targetR = 0.0;
+    double prevForward = 0.0, forwardAccel = 0.0;
+    double travelL = 0.0, travelR = 0.0;
+    double encScaleL = 1.0, encScaleR = 1.0;
+    uint16_t encStartL = 0, encStartR = 0;
+    double gyroDrift_deg_s = 0.0;
+    double yawStart = 0.0;
+    double stallL_s = 0.0, stallR_s = 0.0;
+    double loadL = 0.0, loadR = 0.0;           // 0..1, share of stall current
+    double zPrev = 0.0;
+    bool fell = false;
+    bool dropL = false, dropR = false;
+
+    // bumper contacts accumulated since the last packet
+    bool contactL = false, contactC = false, contactR = false;
+    int contactObstacle = -1;
+
+    bool manual[3] = {false, false, false};
+    std::vector<PressDef> presses;
+
+    KobukiSensors_t packet{};
+    int packetContact = -1;
+    TraceRow last{};
+
+    int32_t (*probe)(void *) = nullptr;
+    void *probeCtx = nullptr;
+
+    Impl(const WorldDef &w, const SimConfig &c)
+        : world(w), config(c), P(w.robot), terrain(w), rng(c.seed ^ 0x4B6F62756B69ull)
+    {
+    }
+
+    // ---- setup ----
+
+    void setup(KsControllerFn controller)
+    {
+        period_us = std::llround(controlPeriod(config.profile) * 1e6);
+        step_us = std::clamp<int64_t>(std::llround(config.physicsStep_s * 1e6), 100, period_us);
+
+        KsLoopConfig lc;
+        ks_loop_config_default(&lc, config.profile, true);
+        ks_loop_init(&loop, &lc, controller);
+
+        // Noise constants: same order of draws for every config, so a seed means the same robot.
+        const double sL = rng.normal(), sR = rng.normal();
+        encStartL = static_cast<uint16_t>(rng.next() >> 48);
+        encStartR = static_cast<uint16_t>(rng.next() >> 48);
+        const bool driftPositive = (rng.next() >> 63) != 0;
+        if (config.noise) {
+            encScaleL = 1.0 + P.encoderSlip * sL;
+            encScaleR = 1.0 + P.encoderSlip * sR;
+            gyroDrift_deg_s = driftPositive ? P.gyroDrift_deg_s : -P.gyroDrift_deg_s;
+        }
+
+        if (!config.presses.empty())
+            presses = config.presses;
+        else if (config.useWorldPresses && !world.presses.empty())
+            presses = world.presses;
+        else if (config.profile == KS_PROFILE_CYBERSIM)
+            presses = {PressDef{0, 1.0, 0.25}};
+
+        b2BodyDef gd;
+        ground = b2.CreateBody(&gd);
+        for (size_t i = 0; i < world.obstacles.size(); ++i)
+            obstacleBodies.push_back(createObstacle(world.obstacles[i], i));
+
+        b2BodyDef rd;
+        rd.type = b2_dynamicBody;
+        rd.position.Set(static_cast<float>(world.start.x_m), static_cast<float>(world.start.y_m));
+        rd.angle = static_cast<float>(world.start.yaw_rad);
+        rd.allowSleep = false;
+        robot = b2.CreateBody(&rd);
+        b2CircleShape circle;
+        circle.m_radius = static_cast<float>(P.bodyRadius_m);
+        b2FixtureDef fd;
+        fd.shape = &circle;
+        fd.density = static_cast<float>(P.mass_kg / (kPi * P.bodyRadius_m * P.bodyRadius_m));
+        fd.friction = 0.2f;
+        fd.restitution = 0.0f;
+        robot->CreateFixture(&fd);
+        yawStart = world.start.yaw_rad;
+        zPrev = terrain.height({world.start.x_m, world.start.y_m}, nullptr);
+
+        samplePacket();
+        last = TraceRow{};
+        last.t_s = 0.0;
+        fillPose(last);
+        last.sensors = packet;
+        last.contactObstacle = packetContact;
+        last.events = eventsOf(packet, KobukiSensors_t{});
+    }
+
+    b2Body *createObstacle(const ObstacleDef &o, size_t index)
+    {
+        b2BodyDef bd;
+        bd.type = o.movable ? b2_dynamicBody : b2_staticBody;
+        bd.position.Set(static_cast<float>(o.center.x), static_cast<float>(o.center.y));
+        bd.angle = static_cast<float>(o.yaw_rad);
+        b2Body *body = b2.CreateBody(&bd);
+        b2FixtureDef fd;
+        fd.friction = 0.3f;
+        fd.userData.pointer = index + 1;
+        b2PolygonShape poly;
+        b2CircleShape circle;
+        double area = 0.0;
+        if (o.kind == ShapeKind::Box) {
+            poly.SetAsBox(static_cast<float>(o.size.x / 2), static_cast<float>(o.size.y / 2));
+            fd.shape = &poly;
+            area = o.size.x * o.size.y;
+        } else if (o.kind == ShapeKind::Circle) {
+            circle.m_radius = static_cast<float>(o.radius_m);
+            fd.shape = &circle;
+            area = kPi * o.radius_m * o.radius_m;
+        } else {
+            b2Vec2 pts[b2_maxPolygonVertices];
+            const int n = static_cast<int>(std::min<size_t>(o.points.size(), b2_maxPolygonVertices));
+            for (int i = 0; i < n; ++i)
+                pts[i].Set(static_cast<float>(o.points[static_cast<size_t>(i)].x),
+                           static_cast<float>(o.points[static_cast<size_t>(i)].y));
+            poly.Set(pts, n);   // the loader checked: convex, at most 8 points, non-zero area
+            fd.shape = &poly;
+            area = std::fabs(geom::signedArea(o.points));
+        }
+        fd.density = o.movable ? static_cast<float>(o.mass_kg / std::max(area, 1e-6)) : 0.0f;
+        body->CreateFixture(&fd);
+        if (o.movable) {
+            // Coulomb friction with the floor (a top-down world has no gravity to press it down).
+            b2FrictionJointDef jd;
+            jd.Initialize(ground, body, body->GetWorldCenter());
+            const double normal = o.mass_kg * kGravity_m_s2;
+            jd.maxForce = static_cast<float>(kObstacleFloorMu * normal);
+            jd.maxTorque = static_cast<float>(kObstacleFloorMu * normal * std::sqrt(area) / 3.0);
+            b2.CreateJoint(&jd);
+        }
+        return body;
+    }
+
+    // ---- geometry of the robot ----
+
+    Vec2 centre() const
+    {
+        const b2Vec2 p = robot->GetPosition();
+        return {p.x, p.y};
+    }
+
+    double yaw() const { return robot->GetAngle(); }
+
+    Vec2 bodyPoint(double bx, double by) const
+    {
+        const double a = yaw(), c = std::cos(a), s = std::sin(a);
+        const Vec2 o = centre();
+        return {o.x + c * bx - s * by, o.y + s * bx + c * by};
+    }
+
+    /** True when the ground under p is missing or lies well below the robot's own plane. */
+    bool groundMissing(Vec2 p, double threshold_m) const
+    {
+        if (!terrain.onFloor(p))
+            return true;
+        if (!terrain.hasRamps())
+            return false;
+        Vec2 g;
+        const Vec2 o = centre();
+        const double zc = terrain.height(o, &g);
+        const double plane = zc + g.x * (p.x - o.x) + g.y * (p.y - o.y);
+        return plane - terrain.height(p, nullptr) > threshold_m;
+    }
+
+    // ---- physics step ----
+
+    void physicsStep(double h)
+    {
+        const double dv = P.wheelAccel_m_s2 * h;
+        wheelL += std::clamp(targetL - wheelL, -dv, dv);
+        wheelR += std::clamp(targetR - wheelR, -dv, dv);
+        travelL += wheelL * h;   // encoders follow the wheels, not the body (slip when pushing)
+        travelR += wheelR * h;
+        const double forward = (wheelL + wheelR) / 2;
+        forwardAccel = (forward - prevForward) / h;
+        prevForward = forward;
+
+        if (fell) {
+            loadL = loadR = 0.0;
+            return;
+        }
+
+        const double vl = wheelL * (dropL ? P.droppedWheelTraction : 1.0);
+        const double vr = wheelR * (dropR ? P.droppedWheelTraction : 1.0);
+        const double v = (vl + vr) / 2.0;
+        const double w = (vr - vl) / P.wheelBase_m;
+        // Velocity along the chord of the arc driven in this step: free motion is exact.
+        const double half = w * h / 2.0;
+        const double chord = std::fabs(half) > 1e-9 ? v * std::sin(half) / half : v;
+        const double dir = yaw() + half;
+        const double wantX = chord * std::cos(dir), wantY = chord * std::sin(dir);
+
+        b2Vec2 cur = robot->GetLinearVelocity();
+        double cx = cur.x, cy = cur.y;
+        double normalShare = 1.0;
+        if (terrain.hasRamps()) {
+            Vec2 g;
+            terrain.height(centre(), &g);
+            const double k = 1.0 / std::sqrt(1.0 + g.x * g.x + g.y * g.y);   // cos(slope)
+            cx -= kGravity_m_s2 * g.x * k * h;                               // g sin(slope) downhill
+            cy -= kGravity_m_s2 * g.y * k * h;
+            normalShare = k;
+        }
+        // Wheels can change the body's velocity only as fast as traction allows.
+        double ex = wantX - cx, ey = wantY - cy;
+        const double e = std::sqrt(ex * ex + ey * ey);
+        const double maxDv = P.tractionMu * kGravity_m_s2 * normalShare * h;
+        if (e > maxDv) {
+            ex *= maxDv / e;
+            ey *= maxDv / e;
+        }
+        robot->SetLinearVelocity(b2Vec2(static_cast<float>(cx + ex), static_cast<float>(cy + ey)));
+        robot->SetAngularVelocity(static_cast<float>(w));
+
+        b2.Step(static_cast<float>(h), 6, 2);
+
+        collectContacts();
+        updateStall(h);
+
+        const Vec2 o = centre();
+        const double z = terrain.height(o, nullptr);
+        if (!terrain.onFloor(o) || zPrev - z > P.fallHeight_m) {
+            fell = true;
+            robot->SetLinearVelocity(b2Vec2(0, 0));
+            robot->SetAngularVelocity(0);
+            robot->SetType(b2_staticBody);
+        }
+        zPrev = z;
+        dropL = groundMissing(bodyPoint(0.0, P.wheelBase_m / 2), P.cliffDropThreshold_m);
+        dropR = groundMissing(bodyPoint(0.0, -P.wheelBase_m / 2), P.cliffDropThreshold_m);
+    }
+
+    void collectContacts()
+    {
+        const double heading = yaw();
+        const b2Vec2 c = robot->GetPosition();
+        for (b2ContactEdge *ce = robot->GetContactList(); ce; ce = ce->next) {
+            b2Contact *contact = ce->contact;
+            if (!contact->IsTouching())
+                continue;
+            b2Fixture *other = contact->GetFixtureA()->GetBody() == robot ? contact->GetFixtureB()
+                                                                         : contact->GetFixtureA();
+            const int index = static_cast<int>(other->GetUserData().pointer) - 1;
+            b2WorldManifold wm;
+            contact->GetWorldManifold(&wm);
+            const int n = contact->GetManifold()->pointCount;
+            for (int i = 0; i < n; ++i) {
+                const double rel = wrapPi(std::atan2(wm.points[i].y - c.y, wm.points[i].x - c.x) - heading);
+                const double deg = rel * 180.0 / kPi;
+                if (deg > 90.0 || deg < -90.0)
+                    continue;   // the bumper covers the front half only
+                if (deg >= 30.0)
+                    contactL = true;
+                else if (deg <= -30.0)
+                    contactR = true;
+                else
+                    contactC = true;
+                if (contactObstacle < 0)
+                    contactObstacle = index;
+            }
+        }
+    }
+
+    void updateStall(double h)
+    {
+        const b2Vec2 lv = robot->GetLinearVelocity();
+        const double a = yaw();
+        const double fwd = lv.x * std::cos(a) + lv.y * std::sin(a);
+        const double w = robot->GetAngularVelocity();
+        const double actL = fwd - w * P.wheelBase_m / 2, actR = fwd + w * P.wheelBase_m / 2;
+        auto update = [&](double wheel, double actual, bool dropped, double &stall_s, double &load) {
+            double slip = 0.0;
+            if (std::fabs(wheel) > 0.01 && !dropped)
+                slip = std::clamp((std::fabs(wheel) - std::copysign(1.0, wheel) * actual) /
+                                      std::fabs(wheel),
+                                  0.0, 1.0);
+            load = slip;
+            if (slip > 0.5)
+                stall_s += h;
+            else
+                stall_s = 0.0;
+        };
+        update(wheelL, actL, dropL, stallL_s, loadL);
+        update(wheelR, actR, dropR, stallR_s, loadR);
+    }
+
+    // ---- sensor packet ----
+
+    bool buttonDown(int b, double t) const
+    {
+        if (manual[b])
+            return true;
+        for (const PressDef &p : presses)
+            if (p.button == b && t >= p.at_s && t < p.at_s + p.hold_s)
+                return true;
+        return false;
+    }
+
+    double noise(double sigma) { return config.noise ? sigma * rng.normal() : 0.0; }
+
+    uint16_t cliffSignal(bool cliff)
+    {
+        const double base = cliff ? P.cliffDropSignal : P.cliffFloorSignal;
+        const double sigma = cliff ? P.cliffSignalNoise * 0.25 : P.cliffSignalNoise;
+        return static_cast<uint16_t>(std::lround(std::clamp(base + noise(sigma), 0.0, 4095.0)));
+    }
+
+    void samplePacket()
+    {
+        const double t = static_cast<double>(t_us) / 1e6;
+        KobukiSensors_t s{};
+        s.bumps_wheelDrops.bumpLeft = contactL;
+        s.bumps_wheelDrops.bumpCenter = contactC;
+        s.bumps_wheelDrops.bumpRight = contactR;
+        packetContact = contactObstacle;
+        contactL = contactC = contactR = false;
+        contactObstacle = -1;
+
+        s.bumps_wheelDrops.wheeldropLeft = fell || dropL;
+        s.bumps_wheelDrops.wheeldropRight = fell || dropR;
+        const double th = P.cliffDropThreshold_m;
+        s.cliffLeft = fell || groundMissing(bodyPoint(P.cliffLeftX_m, P.cliffLeftY_m), th);
+        s.cliffCenter = fell || groundMissing(bodyPoint(P.cliffCenterX_m, P.cliffCenterY_m), th);
+        s.cliffRight = fell || groundMissing(bodyPoint(P.cliffRightX_m, P.cliffRightY_m), th);
+        s.cliffLeftSignal = cliffSignal(s.cliffLeft);
+        s.cliffCenterSignal = cliffSignal(s.cliffCenter);
+        s.cliffRightSignal = cliffSignal(s.cliffRight);
+
+        s.buttons.B0 = buttonDown(0, t);
+        s.buttons.B1 = buttonDown(1, t);
+        s.buttons.B2 = buttonDown(2, t);
+
+        const double tpm = P.ticksPerMeter;
+        s.LeftWheelEncoder = static_cast<uint16_t>(
+            (static_cast<int64_t>(encStartL) + static_cast<int64_t>(std::floor(travelL * tpm * encScaleL))) & 0xFFFF);
+        s.RightWheelEncoder = static_cast<uint16_t>(
+            (static_cast<int64_t>(encStartR) + static_cast<int64_t>(std::floor(travelR * tpm * encScaleR))) & 0xFFFF);
+
+        auto current = [&](double wheel, double load) {
+            const double cruise = P.freeCurrent_A * std::min(1.0, std::fabs(wheel) / 0.2);
+            return cruise + (P.stallCurrent_A - cruise) * load;
+        };
+        s.LeftWheelCurrent = clampRound<int16_t>(current(wheelL, loadL) * 100.0);   // 10 mA units
+        s.RightWheelCurrent = clampRound<int16_t>(current(wheelR, loadR) * 100.0);
+        auto pwm = [&](double wheel, double load) {
+            const double duty = wheel / P.maxWheelSpeed_m_s * (1.0 + load);
+            return clampRound<int8_t>(std::clamp(duty, -1.0, 1.0) * 100.0);
+        };
+        s.LeftWheelPWM = pwm(wheelL, loadL);
+        s.RightWheelPWM = pwm(wheelR, loadR);
+        s.LeftWheelOverCurrent = stallL_s > P.overCurrentAfter_s;
+        s.RightWheelOverCurrent = stallR_s > P.overCurrentAfter_s;
+
+        s.TimeStamp = static_cast<uint16_t>((t_us / 1000) & 0xFFFF);
+        const double volts = P.batteryVoltage_V - kBatteryDrain_V_per_h * t / 3600.0;
+        s.BatteryVoltage = clampRound<uint8_t>(volts * 10.0);
+        s.chargingState = DISCHARGING;
+
+        const double rel_deg = (yaw() - yawStart) * 180.0 / kPi + gyroDrift_deg_s * t +
+                               noise(P.gyroNoise_deg);
+        s.Angle = clampRound<int16_t>(wrap180(rel_deg) * 100.0);
+        const double rate_deg_s = (fell ? 0.0 : robot->GetAngularVelocity() * 180.0 / kPi) +
+                                  gyroDrift_deg_s + noise(P.gyroNoise_deg);
+        s.AngleRate = clampRound<int16_t>(rate_deg_s * 100.0);
+        packet = s;
+    }
+
+    // ---- accelerometer ----
+
+    accelerometer_t accelerometer()
+    {
+        const double a = yaw(), fx = std::cos(a), fy = std::sin(a);
+        Vec2 g{0.0, 0.0};
+        terrain.height(centre(), &g);
+        // Surface frame: normal n, forward f (heading on the surface), left l = n x f.
+        const double nl = std::sqrt(1.0 + g.x * g.x + g.y * g.y);
+        const double nx = -g.x / nl, ny = -g.y / nl, nz = 1.0 / nl;
+        const double fz0 = g.x * fx + g.y * fy;
+        const double flen = std::sqrt(1.0 + fz0 * fz0);
+        const double f3x = fx / flen, f3y = fy / flen, f3z = fz0 / flen;
+        const double lz = nx * f3y - ny * f3x;
+        // Specific force in g: the up direction seen in the body frame plus the body's acceleration.
+        const double v = fell ? 0.0 : (wheelL + wheelR) / 2;
+        const double w = fell ? 0.0 : robot->GetAngularVelocity();
+        double bodyX = f3z + (fell ? 0.0 : forwardAccel) / kGravity_m_s2;
+        double bodyY = lz + v * w / kGravity_m_s2;
+        double bodyZ = nz;
+
+        accelerometer_t out;
+        if (config.profile == KS_PROFILE_CYBERSIM) {
+            out.x = -bodyY;   // CyberSim: forward on +Y, x to the right
+            out.y = bodyX;
+        } else {
+            out.x = bodyX;    // myRIO on the robot: +X drive direction, +Y to the right
+            out.y = -bodyY;
+        }
+        out.z = bodyZ;
+        if (P.mountTiltX_deg != 0.0) {
+            const double t = P.mountTiltX_deg * kPi / 180.0, c = std::cos(t), s = std::sin(t);
+            const double y = out.y, z = out.z;
+            out.y = c * y + s * z;
+            out.z = -s * y + c * z;
+        }
+        out.x += noise(P.accelNoise_g);
+        out.y += noise(P.accelNoise_g);
+        out.z += noise(P.accelNoise_g);
+        return out;
+    }
+
+    // ---- tick ----
+
+    void fillPose(TraceRow &row) const
+    {
+        const Vec2 o = centre();
+        row.pose = {o.x, o.y, wrapPi(yaw())};
+        Vec2 g;
+        row.z_m = terrain.height(o, &g);
+        const double a = yaw(), fx = std::cos(a), fy = std::sin(a);
+        row.pitch_rad = std::atan(g.x * fx + g.y * fy);
+        row.roll_rad = std::atan(-g.x * fy + g.y * fx);
+        const b2Vec2 lv = robot->GetLinearVelocity();
+        row.forwardSpeed_m_s = fell ? 0.0 : lv.x * fx + lv.y * fy;
+        row.yawRate_rad_s = fell ? 0.0 : robot->GetAngularVelocity();
+    }
+
+    static uint32_t eventsOf(const KobukiSensors_t &s, const KobukiSensors_t &prev)
+    {
+        uint32_t e = 0;
+        const auto &b = s.bumps_wheelDrops;
+        if (b.bumpLeft || b.bumpCenter || b.bumpRight)
+            e |= kEventBump;
+        if (s.cliffLeft || s.cliffCenter || s.cliffRight)
+            e |= kEventCliff;
+        if (b.wheeldropLeft || b.wheeldropRight)
+            e |= kEventWheelDrop;
+        if (s.buttons.B0 && !prev.buttons.B0)
+            e |= kEventPressB0;
+        if (!s.buttons.B0 && prev.buttons.B0)
+            e |= kEventReleaseB0;
+        return e;
+    }
+
+    const TraceRow &tick()
+    {
+        TraceRow row{};
+        row.tick = ticks;
+        row.t_s = static_cast<double>(t_us) / 1e6;
+        row.sensors = packet;
+        row.contactObstacle = packetContact;
+
+        KsTickResult res{};
+        ks_loop_tick(&loop, &packet, accelerometer(), &res);
+        row.netDistance = res.net_distance;
+        row.netAngle = res.net_angle;
+        row.accel = res.accel;
+        row.leftCmd_mm_s = res.left_mm_s;
+        row.rightCmd_mm_s = res.right_mm_s;
+        row.baseSpeed_mm_s = res.command.speed_mm_s;
+        row.baseRadius_mm = res.command.radius_mm;
+        row.faults = res.faults;
+        row.state = probe ? probe(probeCtx) : -1;
+
+        double l_mm_s = 0.0, r_mm_s = 0.0;
+        ks_drive_to_wheels(res.command, &l_mm_s, &r_mm_s);
+        targetL = std::clamp(l_mm_s / 1000.0, -P.maxWheelSpeed_m_s, P.maxWheelSpeed_m_s);
+        targetR = std::clamp(r_mm_s / 1000.0, -P.maxWheelSpeed_m_s, P.maxWheelSpeed_m_s);
+
+        const int64_t end = t_us + period_us;
+        while (t_us < end) {
+            const int64_t until = std::min(end, nextPacket_us);
+            const int64_t h = std::min(step_us, until - t_us);
+            physicsStep(static_cast<double>(h) / 1e6);
+            t_us += h;
+            if (t_us == nextPacket_us) {
+                samplePacket();
+                nextPacket_us += kPacketPeriod_us;
+            }
+        }
+
+        fillPose(row);
+        row.events = eventsOf(row.sensors, last.sensors);
+        if (fell)
+            row.events |= kEventFell;
+        if (res.faults & KS_FAULTS_FATAL)
+            row.events |= kEventFault;
+        if (res.faults & KS_WARN_ABOVE_MAX)
+            row.events |= kEventWarnAboveMax;
+        ++ticks;
+        last = row;
+        return last;
+    }
+};
+
+Simulation::Simulation(const WorldDef &world, const SimConfig &config, KsControllerFn controller)
+    : m_impl(std::make_unique<Impl>(world, config))
+{
+    m_impl->setup(controller);
+}
+
+Simulation::~Simulation() = default;
+
+const TraceRow &Simulation::tick() { return m_impl->tick(); }
+
+void Simulation::setButton(int button, bool down)
+{
+    if (button >= 0 && button < 3)
+        m_impl->manual[button] = down;
+}
+
+void Simulation::setStateProbe(int32_t (*probe)(void *ctx), void *ctx)
+{
+    m_impl->probe = probe;
+    m_impl->probeCtx = ctx;
+}
+
+double Simulation::time_s() const { return static_cast<double>(m_impl->t_us) / 1e6; }
+uint32_t Simulation::tickCount() const { return m_impl->ticks; }
+const WorldDef &Simulation::world() const { return m_impl->world; }
+const SimConfig &Simulation::config() const { return m_impl->config; }
+const TraceRow &Simulation::lastRow() const { return m_impl->last; }
+const RobotParams &Simulation::params() const { return m_impl->P; }
+bool Simulation::fell() const { return m_impl->fell; }
+
+std::vector<Pose> Simulation::obstaclePoses() const
+{
+    std::vector<Pose> out;
+    out.reserve(m_impl->obstacleBodies.size());
+    for (const b2Body *b : m_impl->obstacleBodies)
+        out.push_back({b->GetPosition().x, b->GetPosition().y, b->GetAngle()});
+    return out;
+}
+
+void Simulation::draw(DebugDraw &draw) const
+{
+    const WorldDef &w = m_impl->world;
+    bool moved = false;
+    for (const ObstacleDef &o : w.obstacles)
+        moved = moved || o.movable;
+    if (moved) {
+        WorldDef now = w;
+        std::vector<Pose> poses = obstaclePoses();
+        for (size_t i = 0; i < now.obstacles.size(); ++i) {
+            now.obstacles[i].center = {poses[i].x_m, poses[i].y_m};
+            now.obstacles[i].yaw_rad = poses[i].yaw_rad;
+        }
+        drawWorld(now, draw);
+    } else {
+        drawWorld(w, draw);
+    }
+    drawRobot(m_impl->P, m_impl->last, draw);
+}
+
+} // namespace ks::sim
