@@ -32,13 +32,16 @@ public:
     double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
     /**
-     * Approximately standard normal: the Irwin-Hall sum of four uniforms, rescaled to unit
-     * variance (bounded at +-3.46 sigma). Pure arithmetic, so identical on every libm.
+     * Approximately standard normal: the Irwin-Hall sum of four 16-bit uniforms (one 64-bit draw),
+     * rescaled to unit variance (bounded at +-3.46 sigma). Pure integer arithmetic and one
+     * multiply, so identical on every platform and libm.
      */
     double normal()
     {
-        const double s = uniform() + uniform() + uniform() + uniform();
-        return (s - 2.0) * 1.7320508075688772;
+        const uint64_t r = next();
+        const uint64_t s = (r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48);
+        // (s + 2) / 65536 is the sum of four uniforms on (0, 1); its mean is 2, variance 1/3.
+        return (static_cast<double>(s + 2) / 65536.0 - 2.0) * 1.7320508075688772;
     }
 
 private:

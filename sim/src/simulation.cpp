@@ -47,7 +47,8 @@ T clampRound(double v)
 {
     const double lo = static_cast<double>(std::numeric_limits<T>::min());
     const double hi = static_cast<double>(std::numeric_limits<T>::max());
-    return static_cast<T>(std::lround(std::clamp(v, lo, hi)));
+    v = std::clamp(v, lo, hi);
+    return static_cast<T>(v >= 0.0 ? std::floor(v + 0.5) : -std::floor(0.5 - v));   // half away from 0
 }
 
 } // namespace
@@ -91,6 +92,23 @@ struct Simulation::Impl {
     bool fell = false;
     bool dropL = false, dropR = false;
 
+    // The true state (double precision). Box2D runs only near obstacles or while a movable one moves;
+    // in open space the same traction model is integrated here and Box2D's copy goes stale.
+    double px = 0.0, py = 0.0, yawNow = 0.0;     // yaw unwrapped
+    double cosYaw = 1.0, sinYaw = 0.0;
+    double vx = 0.0, vy = 0.0, w = 0.0;
+    bool b2Synced = true;
+    std::vector<geom::Box> obstacleBoxes;        // fixture AABBs (movable ones refreshed after steps)
+    std::vector<size_t> movableIndices;
+
+    // Ground safe zone: while the centre stays within safeRadius of safeCentre, every sensor and
+    // wheel point is on flat floor, so no terrain query is needed.
+    bool safeValid = false;
+    Vec2 safeCentre;
+    double safeRadius = 0.0;
+    Vec2 lastSafeTry{1e300, 1e300};
+    double reach = 0.0;
+
     // bumper contacts accumulated since the last packet
     bool contactL = false, contactC = false, contactR = false;
     int contactObstacle = -1;
@@ -105,8 +123,8 @@ struct Simulation::Impl {
     int32_t (*probe)(void *) = nullptr;
     void *probeCtx = nullptr;
 
-    Impl(const WorldDef &w, const SimConfig &c)
-        : world(w), config(c), P(w.robot), terrain(w), rng(c.seed ^ 0x4B6F62756B69ull)
+    Impl(const WorldDef &def, const SimConfig &c)
+        : world(def), config(c), P(def.robot), terrain(def), rng(c.seed ^ 0x4B6F62756B69ull)
     {
     }
 
@@ -141,8 +159,20 @@ struct Simulation::Impl {
 
         b2BodyDef gd;
         ground = b2.CreateBody(&gd);
-        for (size_t i = 0; i < world.obstacles.size(); ++i)
+        for (size_t i = 0; i < world.obstacles.size(); ++i) {
             obstacleBodies.push_back(createObstacle(world.obstacles[i], i));
+            obstacleBoxes.push_back(fixtureBox(obstacleBodies.back()));
+            if (world.obstacles[i].movable)
+                movableIndices.push_back(i);
+        }
+        px = world.start.x_m;
+        py = world.start.y_m;
+        setYaw(world.start.yaw_rad);
+        for (double d : {P.bodyRadius_m, std::hypot(P.cliffLeftX_m, P.cliffLeftY_m),
+                         std::hypot(P.cliffCenterX_m, P.cliffCenterY_m),
+                         std::hypot(P.cliffRightX_m, P.cliffRightY_m), P.wheelBase_m / 2})
+            reach = std::max(reach, d);
+        reach += 0.02;
 
         b2BodyDef rd;
         rd.type = b2_dynamicBody;
@@ -168,6 +198,12 @@ struct Simulation::Impl {
         last.sensors = packet;
         last.contactObstacle = packetContact;
         last.events = eventsOf(packet, KobukiSensors_t{});
+    }
+
+    static geom::Box fixtureBox(const b2Body *body)
+    {
+        const b2AABB a = body->GetFixtureList()->GetAABB(0);
+        return {a.lowerBound.x, a.lowerBound.y, a.upperBound.x, a.upperBound.y};
     }
 
     b2Body *createObstacle(const ObstacleDef &o, size_t index)
@@ -217,19 +253,46 @@ struct Simulation::Impl {
 
     // ---- geometry of the robot ----
 
-    Vec2 centre() const
-    {
-        const b2Vec2 p = robot->GetPosition();
-        return {p.x, p.y};
-    }
+    Vec2 centre() const { return {px, py}; }
 
-    double yaw() const { return robot->GetAngle(); }
+    double yaw() const { return yawNow; }
+
+    void setYaw(double a)
+    {
+        yawNow = a;
+        cosYaw = std::cos(a);
+        sinYaw = std::sin(a);
+    }
 
     Vec2 bodyPoint(double bx, double by) const
     {
-        const double a = yaw(), c = std::cos(a), s = std::sin(a);
-        const Vec2 o = centre();
-        return {o.x + c * bx - s * by, o.y + s * bx + c * by};
+        return {px + cosYaw * bx - sinYaw * by, py + sinYaw * bx + cosYaw * by};
+    }
+
+    /** True while every robot point is certainly over flat floor (see safeCentre). */
+    bool inSafeZone()
+    {
+        if (safeValid) {
+            const double dx = px - safeCentre.x, dy = py - safeCentre.y;
+            if (dx * dx + dy * dy < safeRadius * safeRadius)
+                return true;
+            safeValid = false;
+        }
+        // Retry only after moving a little: near an edge the distance scan would run every step.
+        const double tx = px - lastSafeTry.x, ty = py - lastSafeTry.y;
+        if (tx * tx + ty * ty < 0.05 * 0.05)
+            return false;
+        lastSafeTry = {px, py};
+        const Vec2 c{px, py};
+        if (!terrain.onFloor(c) || terrain.inRamp(c))
+            return false;
+        const double margin = terrain.hazardDistance(c) - reach;
+        if (margin <= 0.02)
+            return false;
+        safeValid = true;
+        safeCentre = c;
+        safeRadius = margin;
+        return true;
     }
 
     /** True when the ground under p is missing or lies well below the robot's own plane. */
@@ -247,6 +310,19 @@ struct Simulation::Impl {
     }
 
     // ---- physics step ----
+
+    /** True when Box2D must run this step: an obstacle is within reach or a movable one moves. */
+    bool needsBox2D(double h) const
+    {
+        for (size_t i : movableIndices)
+            if (obstacleBodies[i]->IsAwake())
+                return true;
+        const double m = P.bodyRadius_m + 0.05 + (std::fabs(vx) + std::fabs(vy)) * h;
+        for (const geom::Box &b : obstacleBoxes)
+            if (px + m >= b.minX && px - m <= b.maxX && py + m >= b.minY && py - m <= b.maxY)
+                return true;
+        return false;
+    }
 
     void physicsStep(double h)
     {
@@ -267,17 +343,17 @@ struct Simulation::Impl {
         const double vl = wheelL * (dropL ? P.droppedWheelTraction : 1.0);
         const double vr = wheelR * (dropR ? P.droppedWheelTraction : 1.0);
         const double v = (vl + vr) / 2.0;
-        const double w = (vr - vl) / P.wheelBase_m;
+        const double wantW = (vr - vl) / P.wheelBase_m;
         // Velocity along the chord of the arc driven in this step: free motion is exact.
-        const double half = w * h / 2.0;
+        const double half = wantW * h / 2.0;
         const double chord = std::fabs(half) > 1e-9 ? v * std::sin(half) / half : v;
         const double dir = yaw() + half;
         const double wantX = chord * std::cos(dir), wantY = chord * std::sin(dir);
 
-        b2Vec2 cur = robot->GetLinearVelocity();
-        double cx = cur.x, cy = cur.y;
+        const bool safe = inSafeZone();
+        double cx = vx, cy = vy;
         double normalShare = 1.0;
-        if (terrain.hasRamps()) {
+        if (!safe && terrain.hasRamps()) {
             Vec2 g;
             terrain.height(centre(), &g);
             const double k = 1.0 / std::sqrt(1.0 + g.x * g.x + g.y * g.y);   // cos(slope)
@@ -293,21 +369,54 @@ struct Simulation::Impl {
             ex *= maxDv / e;
             ey *= maxDv / e;
         }
-        robot->SetLinearVelocity(b2Vec2(static_cast<float>(cx + ex), static_cast<float>(cy + ey)));
-        robot->SetAngularVelocity(static_cast<float>(w));
+        vx = cx + ex;
+        vy = cy + ey;
+        w = wantW;
 
-        b2.Step(static_cast<float>(h), 6, 2);
-
-        collectContacts();
+        if (needsBox2D(h)) {
+            if (!b2Synced)
+                robot->SetTransform(b2Vec2(static_cast<float>(px), static_cast<float>(py)),
+                                    static_cast<float>(yawNow));
+            robot->SetLinearVelocity(b2Vec2(static_cast<float>(vx), static_cast<float>(vy)));
+            robot->SetAngularVelocity(static_cast<float>(w));
+            b2.Step(static_cast<float>(h), 6, 2);
+            b2Synced = true;
+            const b2Vec2 p = robot->GetPosition();
+            const b2Vec2 lv = robot->GetLinearVelocity();
+            px = p.x;
+            py = p.y;
+            setYaw(robot->GetAngle());
+            vx = lv.x;
+            vy = lv.y;
+            w = robot->GetAngularVelocity();
+            for (size_t i : movableIndices)
+                obstacleBoxes[i] = fixtureBox(obstacleBodies[i]);
+            collectContacts();
+        } else {
+            // Same integration as Box2D's (velocity, then position), in double precision.
+            px += vx * h;
+            py += vy * h;
+            setYaw(yawNow + w * h);
+            b2Synced = false;
+        }
         updateStall(h);
 
+        if (safe && inSafeZone()) {
+            dropL = dropR = false;
+            zPrev = 0.0;
+            return;
+        }
         const Vec2 o = centre();
         const double z = terrain.height(o, nullptr);
         if (!terrain.onFloor(o) || zPrev - z > P.fallHeight_m) {
             fell = true;
+            vx = vy = w = 0.0;
+            robot->SetTransform(b2Vec2(static_cast<float>(px), static_cast<float>(py)),
+                                static_cast<float>(yawNow));
             robot->SetLinearVelocity(b2Vec2(0, 0));
             robot->SetAngularVelocity(0);
             robot->SetType(b2_staticBody);
+            b2Synced = true;
         }
         zPrev = z;
         dropL = groundMissing(bodyPoint(0.0, P.wheelBase_m / 2), P.cliffDropThreshold_m);
@@ -317,7 +426,7 @@ struct Simulation::Impl {
     void collectContacts()
     {
         const double heading = yaw();
-        const b2Vec2 c = robot->GetPosition();
+        const Vec2 c = centre();
         for (b2ContactEdge *ce = robot->GetContactList(); ce; ce = ce->next) {
             b2Contact *contact = ce->contact;
             if (!contact->IsTouching())
@@ -347,10 +456,7 @@ struct Simulation::Impl {
 
     void updateStall(double h)
     {
-        const b2Vec2 lv = robot->GetLinearVelocity();
-        const double a = yaw();
-        const double fwd = lv.x * std::cos(a) + lv.y * std::sin(a);
-        const double w = robot->GetAngularVelocity();
+        const double fwd = vx * cosYaw + vy * sinYaw;
         const double actL = fwd - w * P.wheelBase_m / 2, actR = fwd + w * P.wheelBase_m / 2;
         auto update = [&](double wheel, double actual, bool dropped, double &stall_s, double &load) {
             double slip = 0.0;
@@ -380,13 +486,13 @@ struct Simulation::Impl {
         return false;
     }
 
-    double noise(double sigma) { return config.noise ? sigma * rng.normal() : 0.0; }
+    double noise(double sigma) { return config.noise && sigma > 0.0 ? sigma * rng.normal() : 0.0; }
 
     uint16_t cliffSignal(bool cliff)
     {
         const double base = cliff ? P.cliffDropSignal : P.cliffFloorSignal;
         const double sigma = cliff ? P.cliffSignalNoise * 0.25 : P.cliffSignalNoise;
-        return static_cast<uint16_t>(std::lround(std::clamp(base + noise(sigma), 0.0, 4095.0)));
+        return clampRound<uint16_t>(std::min(base + noise(sigma), 4095.0));
     }
 
     void samplePacket()
@@ -402,10 +508,14 @@ struct Simulation::Impl {
 
         s.bumps_wheelDrops.wheeldropLeft = fell || dropL;
         s.bumps_wheelDrops.wheeldropRight = fell || dropR;
-        const double th = P.cliffDropThreshold_m;
-        s.cliffLeft = fell || groundMissing(bodyPoint(P.cliffLeftX_m, P.cliffLeftY_m), th);
-        s.cliffCenter = fell || groundMissing(bodyPoint(P.cliffCenterX_m, P.cliffCenterY_m), th);
-        s.cliffRight = fell || groundMissing(bodyPoint(P.cliffRightX_m, P.cliffRightY_m), th);
+        if (fell) {
+            s.cliffLeft = s.cliffCenter = s.cliffRight = true;
+        } else if (!inSafeZone()) {
+            const double th = P.cliffDropThreshold_m;
+            s.cliffLeft = groundMissing(bodyPoint(P.cliffLeftX_m, P.cliffLeftY_m), th);
+            s.cliffCenter = groundMissing(bodyPoint(P.cliffCenterX_m, P.cliffCenterY_m), th);
+            s.cliffRight = groundMissing(bodyPoint(P.cliffRightX_m, P.cliffRightY_m), th);
+        }
         s.cliffLeftSignal = cliffSignal(s.cliffLeft);
         s.cliffCenterSignal = cliffSignal(s.cliffCenter);
         s.cliffRightSignal = cliffSignal(s.cliffRight);
@@ -443,7 +553,7 @@ struct Simulation::Impl {
         const double rel_deg = (yaw() - yawStart) * 180.0 / kPi + gyroDrift_deg_s * t +
                                noise(P.gyroNoise_deg);
         s.Angle = clampRound<int16_t>(wrap180(rel_deg) * 100.0);
-        const double rate_deg_s = (fell ? 0.0 : robot->GetAngularVelocity() * 180.0 / kPi) +
+        const double rate_deg_s = w * 180.0 / kPi +
                                   gyroDrift_deg_s + noise(P.gyroNoise_deg);
         s.AngleRate = clampRound<int16_t>(rate_deg_s * 100.0);
         packet = s;
@@ -453,9 +563,10 @@ struct Simulation::Impl {
 
     accelerometer_t accelerometer()
     {
-        const double a = yaw(), fx = std::cos(a), fy = std::sin(a);
+        const double fx = cosYaw, fy = sinYaw;
         Vec2 g{0.0, 0.0};
-        terrain.height(centre(), &g);
+        if (!inSafeZone())
+            terrain.height(centre(), &g);
         // Surface frame: normal n, forward f (heading on the surface), left l = n x f.
         const double nl = std::sqrt(1.0 + g.x * g.x + g.y * g.y);
         const double nx = -g.x / nl, ny = -g.y / nl, nz = 1.0 / nl;
@@ -465,7 +576,6 @@ struct Simulation::Impl {
         const double lz = nx * f3y - ny * f3x;
         // Specific force in g: the up direction seen in the body frame plus the body's acceleration.
         const double v = fell ? 0.0 : (wheelL + wheelR) / 2;
-        const double w = fell ? 0.0 : robot->GetAngularVelocity();
         double bodyX = f3z + (fell ? 0.0 : forwardAccel) / kGravity_m_s2;
         double bodyY = lz + v * w / kGravity_m_s2;
         double bodyZ = nz;
@@ -499,12 +609,11 @@ struct Simulation::Impl {
         row.pose = {o.x, o.y, wrapPi(yaw())};
         Vec2 g;
         row.z_m = terrain.height(o, &g);
-        const double a = yaw(), fx = std::cos(a), fy = std::sin(a);
+        const double fx = cosYaw, fy = sinYaw;
         row.pitch_rad = std::atan(g.x * fx + g.y * fy);
         row.roll_rad = std::atan(-g.x * fy + g.y * fx);
-        const b2Vec2 lv = robot->GetLinearVelocity();
-        row.forwardSpeed_m_s = fell ? 0.0 : lv.x * fx + lv.y * fy;
-        row.yawRate_rad_s = fell ? 0.0 : robot->GetAngularVelocity();
+        row.forwardSpeed_m_s = vx * fx + vy * fy;
+        row.yawRate_rad_s = w;
     }
 
     static uint32_t eventsOf(const KobukiSensors_t &s, const KobukiSensors_t &prev)

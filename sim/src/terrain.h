@@ -65,7 +65,43 @@ public:
 
     bool hasRamps() const { return !m_ramps.empty(); }
 
+    /** True inside some ramp or plateau outline. */
+    bool inRamp(Vec2 p) const
+    {
+        for (const Ramp &r : m_ramps)
+            if (r.poly.contains(p))
+                return true;
+        return false;
+    }
+
+    /** Distance from p to the nearest floor, hole or ramp edge, m (infinity if there is none). */
+    double hazardDistance(Vec2 p) const
+    {
+        double best2 = 1e300;
+        auto edges = [&](const Polygon &poly) {
+            for (size_t i = 0, n = poly.size(); i < n; ++i)
+                best2 = std::min(best2, segmentDistance2(p, poly[i], poly[(i + 1) % n]));
+        };
+        for (const geom::CachedPolygon &f : m_floors)
+            edges(f.points);
+        for (const geom::CachedPolygon &h : m_holes)
+            edges(h.points);
+        for (const Ramp &r : m_ramps)
+            edges(r.poly.points);
+        return std::sqrt(best2);
+    }
+
 private:
+    static double segmentDistance2(Vec2 p, Vec2 a, Vec2 b)
+    {
+        const double abx = b.x - a.x, aby = b.y - a.y;
+        const double len2 = abx * abx + aby * aby;
+        double t = len2 > 0 ? ((p.x - a.x) * abx + (p.y - a.y) * aby) / len2 : 0.0;
+        t = std::clamp(t, 0.0, 1.0);
+        const double dx = a.x + t * abx - p.x, dy = a.y + t * aby - p.y;
+        return dx * dx + dy * dy;
+    }
+
     struct Ramp {
         geom::CachedPolygon poly;
         Vec2 dir;

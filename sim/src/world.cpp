@@ -17,6 +17,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kFormatVersion = 1;
+constexpr double kMaxCoordinate_m = 1e4;   // Box2D works in float: keep worlds within +-10 km
+constexpr double kMaxSize_m = 1e3;
 
 double degToRad(double d) { return d * kPi / 180.0; }
 double radToDeg(double r) { return r * 180.0 / kPi; }
@@ -89,6 +91,10 @@ public:
             return false;
         }
         out = {v.items[0].number, v.items[1].number};
+        if (std::fabs(out.x) > kMaxCoordinate_m || std::fabs(out.y) > kMaxCoordinate_m) {
+            m_ctx.error(v, path, path + " is too far out (coordinates must be within +-10000 m)");
+            return false;
+        }
         return true;
     }
 
@@ -100,7 +106,25 @@ public:
             return false;
         }
         out = {v.items[0].number, v.items[1].number};
+        if (out.x > kMaxSize_m || out.y > kMaxSize_m) {
+            m_ctx.error(v, path, path + " is too large (at most 1000 m)");
+            return false;
+        }
         return true;
+    }
+
+    /** A number in (0, max]. */
+    void bounded(ObjectReader &r, const char *key, double &out, double max, const char *unit)
+    {
+        double v = out;
+        if (!r.positive(key, v))
+            return;
+        if (v > max) {
+            m_ctx.error(*r.get(key, false), r.fieldPath(key),
+                        r.fieldPath(key) + " must be at most " + json::formatNumber(max) + " " + unit);
+            return;
+        }
+        out = v;
     }
 
     /** Polygon from "points" (>= 3 points, simple, non-zero area), normalised to counter-clockwise. */
@@ -239,7 +263,7 @@ public:
             notFor(radius, "radius");
             notFor(points, "points");
         } else if (o.kind == ShapeKind::Circle) {
-            r.positive("radius", o.radius_m);
+            bounded(r, "radius", o.radius_m, kMaxSize_m, "m");
             notFor(size, "size");
             notFor(points, "points");
         } else {
@@ -257,8 +281,8 @@ public:
                 m_ctx.error(*mass, r.fieldPath("mass"), "\"mass\" applies only to a movable obstacle",
                             "add \"movable\": true or remove \"mass\"");
         }
-        r.positive("mass", o.mass_kg);
-        r.positive("height", o.height_m);
+        bounded(r, "mass", o.mass_kg, 1e4, "kg");
+        bounded(r, "height", o.height_m, kMaxSize_m, "m");
         r.finish();
         w.obstacles.push_back(std::move(o));
     }
@@ -290,7 +314,10 @@ public:
         double uphill_deg = 0.0;
         if (r.number("uphill_deg", uphill_deg))
             d.direction_rad = degToRad(uphill_deg);
-        r.nonNegative("base_height", d.baseHeight_m);
+        if (r.nonNegative("base_height", d.baseHeight_m) && d.baseHeight_m > kMaxSize_m) {
+            m_ctx.error(*r.get("base_height", false), r.fieldPath("base_height"),
+                        r.fieldPath("base_height") + " must be at most 1000 m");
+        }
         r.finish();
         w.ramps.push_back(std::move(d));
     }
@@ -306,6 +333,8 @@ public:
         p.button = button;
         r.nonNegative("at", p.at_s, true);
         r.positive("hold", p.hold_s);
+        if (p.at_s > 1e6)
+            m_ctx.error(*r.get("at", false), r.fieldPath("at"), r.fieldPath("at") + " must be at most 1e6 s");
         r.finish();
         w.presses.push_back(p);
     }
@@ -322,6 +351,10 @@ public:
             const Value *at = r.get(p.name, false);
             if (p.mustBePositive && !(value > 0)) {
                 m_ctx.error(*at, r.fieldPath(p.name), r.fieldPath(p.name) + " must be greater than 0");
+                continue;
+            }
+            if (std::fabs(value) > 1e6) {
+                m_ctx.error(*at, r.fieldPath(p.name), r.fieldPath(p.name) + " is out of range (|value| <= 1e6)");
                 continue;
             }
             if (mustBeNonNegative(p.name) && value < 0) {
@@ -362,8 +395,11 @@ public:
         r.string("description", w.description);
         if (const Value *s = r.get("start", true)) {
             ObjectReader sr(*s, "start", m_ctx);
-            sr.number("x", w.start.x_m, true);
-            sr.number("y", w.start.y_m, true);
+            for (auto [key, field] : {std::pair{"x", &w.start.x_m}, std::pair{"y", &w.start.y_m}}) {
+                if (sr.number(key, *field, true) && std::fabs(*field) > kMaxCoordinate_m)
+                    m_ctx.error(*sr.get(key, false), sr.fieldPath(key),
+                                sr.fieldPath(key) + " must be within +-10000 m");
+            }
             double yaw_deg = 0.0;
             if (sr.number("yaw_deg", yaw_deg))
                 w.start.yaw_rad = degToRad(yaw_deg);
