@@ -1,6 +1,7 @@
 // cli_list.cpp - 'kobuki-studio list worlds|suites|controllers|monitors' from the one registry.
 #include "cli.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "ks/sim/world.h"
@@ -14,8 +15,21 @@ int cmdList(const Args &args)
         return args.empty() ? kExitUsage : kExitOk;
     }
     if (args[0] == "worlds") {
-        for (const auto &w : ks::sim::bundledWorlds())
-            std::cout << w.name << "\t" << w.title << "\n";
+        // One world per line: the name (for --world NAME) in an aligned column, then its title.
+        const std::vector<ks::sim::WorldEntry> worlds = ks::sim::bundledWorlds();
+        if (worlds.empty()) {
+            std::cerr << "kobuki-studio list: no bundled worlds found in " << ks::sim::resourcesDir()
+                      << "/worlds (set KS_RESOURCES_DIR)\n";
+            return kExitUsage;
+        }
+        size_t width = 0;
+        for (const auto &w : worlds)
+            width = std::max(width, w.name.size());
+        for (const auto &w : worlds)
+            std::cout << w.name << std::string(width + 2 - w.name.size(), ' ')
+                      << (w.title.empty() ? "(does not load: see 'kobuki-studio run --world " + w.name + "')"
+                                          : w.title)
+                      << "\n";
         return kExitOk;
     }
     std::cerr << "kobuki-studio list: unknown kind '" << args[0] << "' (worlds)\n";

@@ -192,12 +192,13 @@ public:
             return polygon(*points, r.fieldPath("points"), out);
         }
         if (!center || !size) {
-            Value at;
             r.get("points", true);   // reports the missing field at the object
             return false;
         }
         Vec2 c, s;
-        if (!vec2(*center, r.fieldPath("center"), c) | !size2(*size, r.fieldPath("size"), s))
+        const bool centerOk = vec2(*center, r.fieldPath("center"), c);
+        const bool sizeOk = size2(*size, r.fieldPath("size"), s);   // report both problems
+        if (!centerOk || !sizeOk)
             return false;
         out = rectangle(c, s, degToRad(yaw_deg));
         return true;

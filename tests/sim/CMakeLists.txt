@@ -13,6 +13,7 @@ ks_add_gtest(ks_sim_tests
     test_json.cpp
     test_world.cpp
     test_kinematics.cpp
+    test_loop.cpp
     test_sensors.cpp
     test_template.cpp
     test_trace.cpp

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "ks/sim/debug_draw.h"
 #include "ks/sim/world.h"
@@ -236,4 +237,25 @@ TEST(WorldWriter, OutputIsDeterministicAndComplete)
     EXPECT_EQ(back->obstacles[0].mass_kg, 3);
     EXPECT_EQ(back->presses[0].button, 1);
     EXPECT_EQ(back->goal->within_s, 20);
+}
+
+TEST(WorldDocs, TheExampleInDocsWorldsMdLoads)
+{
+    std::ifstream in(std::string(KS_TEST_SOURCE_DIR) + "/docs/worlds.md");
+    ASSERT_TRUE(in) << "docs/worlds.md should exist";
+    std::stringstream buf;
+    buf << in.rdbuf();
+    const std::string doc = buf.str();
+    const size_t start = doc.find("```json\n");
+    ASSERT_NE(start, std::string::npos) << "docs/worlds.md should have a JSON example";
+    const size_t end = doc.find("```", start + 8);
+    const std::string example = doc.substr(start + 8, end - start - 8);
+    Diagnostics d;
+    const auto w = parseWorld(example, "docs/worlds.md example", d);
+    ASSERT_TRUE(w.has_value()) << (d.empty() ? "" : d[0].format());
+    EXPECT_EQ(w->obstacles.size(), 4u);
+    EXPECT_EQ(w->holes.size(), 1u);
+    EXPECT_EQ(w->ramps.size(), 1u);
+    EXPECT_TRUE(w->goal.has_value());
+    EXPECT_EQ(w->robot.mountTiltX_deg, 2.0);
 }
