@@ -185,9 +185,15 @@ struct Simulation::Impl {
         b2FixtureDef fd;
         fd.shape = &circle;
         fd.density = static_cast<float>(P.mass_kg / (kPi * P.bodyRadius_m * P.bodyRadius_m));
-        fd.friction = 0.2f;
+        fd.friction = 0.1f;   // bumper plastic on a wall: low friction
         fd.restitution = 0.0f;
         robot->CreateFixture(&fd);
+        // The wheels resist being turned by a contact: a large yaw inertia keeps glancing contacts
+        // from spinning the body (the commanded yaw rate is set directly each step).
+        b2MassData md;
+        robot->GetMassData(&md);
+        md.I *= 20.0f;
+        robot->SetMassData(&md);
         yawStart = world.start.yaw_rad;
         zPrev = terrain.height({world.start.x_m, world.start.y_m}, nullptr);
 
