@@ -26,21 +26,20 @@ constexpr int64_t kPacketPeriod_us = 20000;      // the Kobuki streams feedback 
 constexpr double kObstacleFloorMu = 0.3;         // movable obstacles sliding on the floor
 constexpr double kBatteryDrain_V_per_h = 0.5;
 
-double wrapPi(double a)
+/** Wraps to [-half, half) where period = 2 * half; the common in-range case costs two compares. */
+double wrapPeriod(double a, double half)
 {
-    a = std::fmod(a + kPi, 2.0 * kPi);
+    if (a >= -half && a < half)
+        return a;
+    a = std::fmod(a + half, 2.0 * half);
     if (a < 0)
-        a += 2.0 * kPi;
-    return a - kPi;
+        a += 2.0 * half;
+    return a - half;
 }
 
-double wrap180(double d)
-{
-    d = std::fmod(d + 180.0, 360.0);
-    if (d < 0)
-        d += 360.0;
-    return d - 180.0;
-}
+double wrapPi(double a) { return wrapPeriod(a, kPi); }
+
+double wrap180(double d) { return wrapPeriod(d, 180.0); }
 
 template <typename T>
 T clampRound(double v)
@@ -48,7 +47,9 @@ T clampRound(double v)
     const double lo = static_cast<double>(std::numeric_limits<T>::min());
     const double hi = static_cast<double>(std::numeric_limits<T>::max());
     v = std::clamp(v, lo, hi);
-    return static_cast<T>(v >= 0.0 ? std::floor(v + 0.5) : -std::floor(0.5 - v));   // half away from 0
+    // Half away from zero; truncating casts instead of floor() (a libm call without SSE4.1).
+    const int64_t r = v >= 0.0 ? static_cast<int64_t>(v + 0.5) : -static_cast<int64_t>(0.5 - v);
+    return static_cast<T>(std::clamp<int64_t>(r, static_cast<int64_t>(lo), static_cast<int64_t>(hi)));
 }
 
 } // namespace
@@ -98,6 +99,7 @@ struct Simulation::Impl {
     double cosYaw = 1.0, sinYaw = 0.0;
     double vx = 0.0, vy = 0.0, w = 0.0;
     bool b2Synced = true;
+    Simulation::Stats stats;
     std::vector<geom::Box> obstacleBoxes;        // fixture AABBs (movable ones refreshed after steps)
     std::vector<size_t> movableIndices;
 
@@ -157,6 +159,9 @@ struct Simulation::Impl {
         else if (config.profile == KS_PROFILE_CYBERSIM)
             presses = {PressDef{0, 1.0, 0.25}};
 
+        // No continuous collision: at <= 0.7 m/s a step moves <= 7 mm (at 10 ms), far less than any
+        // wall is thick, and the time-of-impact pass was ~40 % of Box2D's cost.
+        b2.SetContinuousPhysics(false);
         b2BodyDef gd;
         ground = b2.CreateBody(&gd);
         for (size_t i = 0; i < world.obstacles.size(); ++i) {
@@ -206,9 +211,11 @@ struct Simulation::Impl {
         last.events = eventsOf(packet, KobukiSensors_t{});
     }
 
+    /** Tight bounding box of an obstacle (the broad-phase one is fattened by 0.1 m). */
     static geom::Box fixtureBox(const b2Body *body)
     {
-        const b2AABB a = body->GetFixtureList()->GetAABB(0);
+        b2AABB a;
+        body->GetFixtureList()->GetShape()->ComputeAABB(&a, body->GetTransform(), 0);
         return {a.lowerBound.x, a.lowerBound.y, a.upperBound.x, a.upperBound.y};
     }
 
@@ -323,7 +330,9 @@ struct Simulation::Impl {
         for (size_t i : movableIndices)
             if (obstacleBodies[i]->IsAwake())
                 return true;
-        const double m = P.bodyRadius_m + 0.05 + (std::fabs(vx) + std::fabs(vy)) * h;
+        // Box2D's polygon skin (1 cm) plus this step's travel plus a margin, so that Box2D has the
+        // contact pair before the shapes touch.
+        const double m = P.bodyRadius_m + 0.03 + 2.0 * (std::fabs(vx) + std::fabs(vy)) * h;
         for (const geom::Box &b : obstacleBoxes)
             if (px + m >= b.minX && px - m <= b.maxX && py + m >= b.minY && py - m <= b.maxY)
                 return true;
@@ -350,11 +359,17 @@ struct Simulation::Impl {
         const double vr = wheelR * (dropR ? P.droppedWheelTraction : 1.0);
         const double v = (vl + vr) / 2.0;
         const double wantW = (vr - vl) / P.wheelBase_m;
-        // Velocity along the chord of the arc driven in this step: free motion is exact.
+        // Velocity along the chord of the arc driven in this step: free motion is exact. One sincos
+        // of the half step angle gives the chord direction and the heading's rotation.
         const double half = wantW * h / 2.0;
-        const double chord = std::fabs(half) > 1e-9 ? v * std::sin(half) / half : v;
-        const double dir = yaw() + half;
-        const double wantX = chord * std::cos(dir), wantY = chord * std::sin(dir);
+        double sh = 0.0, ch = 1.0;
+        if (half != 0.0) {
+            sh = std::sin(half);
+            ch = std::cos(half);
+        }
+        const double chord = std::fabs(half) > 1e-9 ? v * sh / half : v;
+        const double dirCos = cosYaw * ch - sinYaw * sh, dirSin = sinYaw * ch + cosYaw * sh;
+        const double wantX = chord * dirCos, wantY = chord * dirSin;
 
         const bool safe = inSafeZone();
         double cx = vx, cy = vy;
@@ -379,7 +394,9 @@ struct Simulation::Impl {
         vy = cy + ey;
         w = wantW;
 
+        ++stats.physicsSteps;
         if (needsBox2D(h)) {
+            ++stats.box2dSteps;
             if (!b2Synced)
                 robot->SetTransform(b2Vec2(static_cast<float>(px), static_cast<float>(py)),
                                     static_cast<float>(yawNow));
@@ -402,7 +419,17 @@ struct Simulation::Impl {
             // Same integration as Box2D's (velocity, then position), in double precision.
             px += vx * h;
             py += vy * h;
-            setYaw(yawNow + w * h);
+            if (w == wantW) {
+                // Rotate the cached heading by 2 * half (no trig); renormalise against drift.
+                yawNow += w * h;
+                const double c = cosYaw * (ch * ch - sh * sh) - sinYaw * (2.0 * sh * ch);
+                const double sn = sinYaw * (ch * ch - sh * sh) + cosYaw * (2.0 * sh * ch);
+                const double k = (3.0 - (c * c + sn * sn)) / 2.0;   // first-order 1/|(c, s)|
+                cosYaw = c * k;
+                sinYaw = sn * k;
+            } else {
+                setYaw(yawNow + w * h);
+            }
             b2Synced = false;
         }
         updateStall(h);
@@ -563,6 +590,7 @@ struct Simulation::Impl {
                                   gyroDrift_deg_s + noise(P.gyroNoise_deg);
         s.AngleRate = clampRound<int16_t>(rate_deg_s * 100.0);
         packet = s;
+        ++stats.packets;
     }
 
     // ---- accelerometer ----
@@ -719,6 +747,7 @@ const SimConfig &Simulation::config() const { return m_impl->config; }
 const TraceRow &Simulation::lastRow() const { return m_impl->last; }
 const RobotParams &Simulation::params() const { return m_impl->P; }
 bool Simulation::fell() const { return m_impl->fell; }
+Simulation::Stats Simulation::stats() const { return m_impl->stats; }
 
 std::vector<Pose> Simulation::obstaclePoses() const
 {

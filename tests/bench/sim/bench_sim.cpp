@@ -32,25 +32,37 @@ WorldDef world(const std::string &name)
 struct Result {
     double usPerTick = 0;
     double realTime = 0;
+    double box2dShare = 0;   ///< share of physics steps that ran Box2D
     Pose end;
 };
 
-Result measure(const WorldDef &w, KsControllerFn fn, KsProfile profile, double step_s, double simSeconds)
+/** Best of `repeats` runs (the machine is shared: the fastest run is the least disturbed). */
+Result measure(const WorldDef &w, KsControllerFn fn, KsProfile profile, double step_s, double simSeconds,
+               int repeats = 3)
 {
-    SimConfig c;
-    c.profile = profile;
-    c.physicsStep_s = step_s;
-    c.presses = {PressDef{0, 0.5, 0.25}};
-    ks::sim::test::g_bumpTurn = {};
-    const auto t0 = std::chrono::steady_clock::now();
-    Simulation sim(w, c, fn);
-    uint32_t n = 0;
-    while (sim.time_s() < simSeconds) {
-        sim.tick();
-        ++n;
+    Result best;
+    for (int rep = 0; rep < repeats; ++rep) {
+        SimConfig c;
+        c.profile = profile;
+        c.physicsStep_s = step_s;
+        c.presses = {PressDef{0, 0.5, 0.25}};
+        ks::sim::test::g_bumpTurn = {};
+        const auto t0 = std::chrono::steady_clock::now();
+        Simulation sim(w, c, fn);
+        uint32_t n = 0;
+        while (sim.time_s() < simSeconds) {
+            sim.tick();
+            ++n;
+        }
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const Simulation::Stats st = sim.stats();
+        const Result r{wall / n * 1e6, simSeconds / wall,
+                       static_cast<double>(st.box2dSteps) / static_cast<double>(st.physicsSteps),
+                       sim.lastRow().pose};
+        if (rep == 0 || r.usPerTick < best.usPerTick)
+            best = r;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return {wall / n * 1e6, simSeconds / wall, sim.lastRow().pose};
+    return best;
 }
 
 } // namespace
@@ -60,9 +72,11 @@ int main(int argc, char **argv)
     if (!std::getenv("KS_RESOURCES_DIR"))
         setenv("KS_RESOURCES_DIR", KS_SOURCE_RESOURCES_DIR, 0);
     const double simSeconds = argc > 1 ? std::atof(argv[1]) : 600.0;
-    std::printf("simulated %.0f s per run, controller in-process (no isolation)\n\n", simSeconds);
-    std::printf("%-16s %-10s %-9s %7s %10s %9s %12s\n", "world", "controller", "profile", "step", "ticks/s",
-                "us/tick", "x real time");
+    std::printf("simulated %.0f s per run (best of 3), controller in-process (no isolation);\n"
+                "Box2D = share of physics steps near obstacles (the rest is integrated directly)\n\n",
+                simSeconds);
+    std::printf("%-16s %-10s %-9s %7s %10s %9s %12s %8s\n", "world", "controller", "profile", "step",
+                "ticks/s", "us/tick", "x real time", "Box2D");
     struct Ctl {
         const char *name;
         KsControllerFn fn;
@@ -72,9 +86,9 @@ int main(int argc, char **argv)
         for (Ctl ctl : {Ctl{"template", ks_template_bench}, Ctl{"bump-turn", ks::sim::test::bumpTurnController}}) {
             for (KsProfile profile : {KS_PROFILE_ROBOT, KS_PROFILE_CYBERSIM}) {
                 const Result r = measure(w, ctl.fn, profile, 0.010, simSeconds);
-                std::printf("%-16s %-10s %-9s %5.0fms %10.0f %9.2f %11.0fx\n", name, ctl.name,
+                std::printf("%-16s %-10s %-9s %5.0fms %10.0f %9.2f %11.0fx %7.0f%%\n", name, ctl.name,
                             profile == KS_PROFILE_ROBOT ? "robot" : "cybersim", 10.0, 1e6 / r.usPerTick,
-                            r.usPerTick, r.realTime);
+                            r.usPerTick, r.realTime, r.box2dShare * 100);
             }
         }
     }

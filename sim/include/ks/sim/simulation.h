@@ -67,6 +67,14 @@ public:
     /** True once the robot's centre went beyond a floor edge (it no longer moves). */
     bool fell() const;
 
+    /** Work counters, for benchmarks. */
+    struct Stats {
+        uint64_t physicsSteps = 0;   ///< all physics steps
+        uint64_t box2dSteps = 0;     ///< steps that ran Box2D (near obstacles or a moving one)
+        uint64_t packets = 0;        ///< 50 Hz sensor packets sampled
+    };
+    Stats stats() const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
