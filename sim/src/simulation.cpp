@@ -52,6 +52,11 @@ T clampRound(double v)
     return static_cast<T>(std::clamp<int64_t>(r, static_cast<int64_t>(lo), static_cast<int64_t>(hi)));
 }
 
+void noController(const int16_t, const int32_t, const int32_t, const KobukiSensors_t,
+                  const accelerometer_t, int16_t *const, int16_t *const, const bool)
+{
+}
+
 } // namespace
 
 double controlPeriod(KsProfile profile)
@@ -139,7 +144,8 @@ struct Simulation::Impl {
 
         KsLoopConfig lc;
         ks_loop_config_default(&lc, config.profile, true);
-        ks_loop_init(&loop, &lc, controller);
+        // No controller: one that never writes its outputs (a fatal fault at the first tick).
+        ks_loop_init(&loop, &lc, controller ? controller : noController);
 
         // Noise constants: same order of draws for every config, so a seed means the same robot.
         const double sL = rng.normal(), sR = rng.normal();

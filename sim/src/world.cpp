@@ -395,6 +395,7 @@ public:
         r.string("title", w.title);
         r.string("description", w.description);
         if (const Value *s = r.get("start", true)) {
+            m_start = s;
             ObjectReader sr(*s, "start", m_ctx);
             for (auto [key, field] : {std::pair{"x", &w.start.x_m}, std::pair{"y", &w.start.y_m}}) {
                 if (sr.number(key, *field, true) && std::fabs(*field) > kMaxCoordinate_m)
@@ -434,8 +435,54 @@ public:
         r.finish();
     }
 
+    /** Warnings about a world that loads but will not behave as its author expects. */
+    void check(const WorldDef &w)
+    {
+        if (!m_start)
+            return;
+        const Vec2 s{w.start.x_m, w.start.y_m};
+        const double r = w.robot.bodyRadius_m;
+        auto warn = [&](const std::string &message, const std::string &hint) {
+            m_ctx.diagnostics->push_back(
+                {Severity::Warning, m_ctx.file, m_start->line, m_start->column, "start", message, hint});
+        };
+        bool onFloor = w.floors.empty();
+        for (const Polygon &f : w.floors)
+            onFloor = onFloor || geom::contains(f, s);
+        for (const RampDef &rd : w.ramps)
+            onFloor = onFloor || geom::contains(rd.outline, s);
+        for (const HoleDef &h : w.holes)
+            onFloor = onFloor && !geom::contains(h.outline, s);
+        if (!onFloor)
+            warn("the robot starts off the floor (it falls at once)", "move start onto a floor region");
+        for (size_t i = 0; i < w.obstacles.size(); ++i) {
+            const ObstacleDef &o = w.obstacles[i];
+            // Distance from the start to the obstacle, in the obstacle's frame (boxes exactly,
+            // polygons by their bounding box).
+            const double c = std::cos(-o.yaw_rad), sn = std::sin(-o.yaw_rad);
+            const double lx = c * (s.x - o.center.x) - sn * (s.y - o.center.y);
+            const double ly = sn * (s.x - o.center.x) + c * (s.y - o.center.y);
+            double d = 0.0;
+            if (o.kind == ShapeKind::Circle) {
+                d = std::hypot(lx, ly) - o.radius_m;
+            } else {
+                geom::Box b = o.kind == ShapeKind::Box
+                                  ? geom::Box{-o.size.x / 2, -o.size.y / 2, o.size.x / 2, o.size.y / 2}
+                                  : geom::bounds(o.points);
+                const double dx = std::max({b.minX - lx, 0.0, lx - b.maxX});
+                const double dy = std::max({b.minY - ly, 0.0, ly - b.maxY});
+                d = std::hypot(dx, dy);
+            }
+            if (d < r)
+                warn("the robot starts overlapping obstacles[" + std::to_string(i) + "]" +
+                         (o.name.empty() ? std::string() : " (\"" + o.name + "\")"),
+                     "move start at least " + json::formatNumber(r) + " m away from it");
+        }
+    }
+
 private:
     ReadContext &m_ctx;
+    const Value *m_start = nullptr;
 };
 
 // ---- writing ----
@@ -505,9 +552,11 @@ std::optional<WorldDef> parseWorld(const std::string &jsonText, const std::strin
     }
     ReadContext ctx{fileName, &diagnostics, 0};
     WorldDef w;
-    WorldReader(ctx).read(*root, w);
+    WorldReader reader(ctx);
+    reader.read(*root, w);
     if (ctx.errors > 0)
         return std::nullopt;
+    reader.check(w);
     if (w.name.empty() && !fileName.empty())
         w.name = fs::path(fileName).stem().string();
     if (w.title.empty())

@@ -38,6 +38,12 @@ TEST(Loop, UnwrittenOutputsAreAFatalFaultAndTheWheelsStop)
     EXPECT_EQ(sim.tick().pose.x_m, 0.0) << "the wheels stay stopped";
 }
 
+TEST(Loop, NoControllerIsAFaultNotACrash)
+{
+    Simulation sim(openWorld(), quietConfig(), nullptr);
+    EXPECT_TRUE(sim.tick().events & kEventFault);
+}
+
 TEST(Loop, OutOfRangeIsFatalAboveMaxIsAWarning)
 {
     const auto fast = driveFor(openWorld(), {800, 800}, 0.2);

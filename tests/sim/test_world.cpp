@@ -149,6 +149,24 @@ TEST(WorldLoader, OtherSemanticErrors)
     EXPECT_EQ(firstError("[1, 2]").message, "the document must be an object, not an array");
 }
 
+TEST(WorldLoader, StartOffTheFloorOrInsideAnObstacleIsAWarning)
+{
+    Diagnostics d;
+    const auto w = parseWorld(R"({
+  "version": 1,
+  "start": {"x": 5, "y": 0},
+  "floors": [{"center": [0, 0], "size": [4, 4]}],
+  "obstacles": [{"name": "post", "shape": "circle", "center": [5.1, 0], "radius": 0.05}]
+})", "w.json", d);
+    ASSERT_TRUE(w.has_value()) << "warnings do not reject a world";
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_EQ(d[0].severity, Severity::Warning);
+    EXPECT_EQ(d[0].line, 3);
+    EXPECT_EQ(d[0].field, "start");
+    EXPECT_NE(d[0].message.find("off the floor"), std::string::npos) << d[0].format();
+    EXPECT_NE(d[1].message.find("overlapping obstacles[0] (\"post\")"), std::string::npos) << d[1].format();
+}
+
 TEST(WorldLoader, MissingFileIsADiagnosticNotACrash)
 {
     Diagnostics d;
@@ -178,6 +196,7 @@ TEST(BundledWorlds, EveryOneLoadsAndRoundTrips)
         Diagnostics d;
         const auto w = loadWorld(e.path, d);
         ASSERT_TRUE(w.has_value()) << e.path << ": " << (d.empty() ? "" : d[0].format());
+        EXPECT_TRUE(d.empty()) << e.name << " should load without warnings: " << d[0].format();
         EXPECT_EQ(w->name, e.name) << "a world's name should be its file stem";
         EXPECT_FALSE(e.title.empty()) << e.name << " needs a title for 'list worlds'";
         const std::string once = worldToJson(*w);
