@@ -691,12 +691,13 @@ std::optional<WorldDef> resolveWorld(const std::string &nameOrPath, Diagnostics 
                                fs::path(nameOrPath).extension() == ".json";
     if (looksLikePath || fs::is_regular_file(nameOrPath, ec))
         return loadWorld(nameOrPath, diagnostics);
+    const fs::path bundled = fs::path(resourcesDir()) / "worlds" / (nameOrPath + ".json");
+    if (!nameOrPath.empty() && fs::is_regular_file(bundled, ec))
+        return loadWorld(bundled.string(), diagnostics);
     std::vector<std::string> names;
-    for (const WorldEntry &e : bundledWorlds()) {
-        if (e.name == nameOrPath)
-            return loadWorld(e.path, diagnostics);
-        names.push_back(e.name);
-    }
+    for (const auto &e : fs::directory_iterator(fs::path(resourcesDir()) / "worlds", ec))
+        if (e.path().extension() == ".json")
+            names.push_back(e.path().stem().string());
     std::string near = json::nearest(nameOrPath, names);
     diagnostics.push_back({Severity::Error, "", 0, 0, "",
                            "no bundled world named '" + nameOrPath + "' and no such file",

@@ -297,6 +297,20 @@ TEST(Ramps, DrivingUphillRaisesTheRobotAndPitchesItUp)
     EXPECT_NEAR(rows.back().pose.x_m, 0.98, 0.03) << "a 5 deg slope should barely slow the robot";
 }
 
+TEST(Ramps, GravityHoldsUntilTractionGivesWay)
+{
+    WorldDef steep = openWorld();
+    RampDef r;
+    r.outline = rect(0, 0, 8, 8);
+    r.slope_deg = 30.0;
+    steep.ramps.push_back(r);   // uphill towards +x
+    const auto held = driveFor(steep, {0, 0}, 3.0);
+    EXPECT_NEAR(held.back().pose.x_m, 0.0, 1e-3) << "good traction (mu 0.8) holds the robot on 30 deg";
+    steep.robot.tractionMu = 0.3;
+    const auto slid = driveFor(steep, {0, 0}, 3.0);
+    EXPECT_LT(slid.back().pose.x_m, -0.5) << "with mu 0.3 the robot should slide down a 30 deg slope";
+}
+
 // ---- buttons and time ----
 
 TEST(Buttons, SetButtonAppearsInTheNextPacket)

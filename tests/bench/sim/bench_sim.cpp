@@ -93,6 +93,26 @@ int main(int argc, char **argv)
         }
     }
 
+    // Set-up cost: a grading suite creates many simulations.
+    {
+        const WorldDef course = world("obstacle-course");
+        const int n = 200;
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int i = 0; i < n; ++i) {
+            Simulation sim(course, SimConfig{}, ks_template_bench);
+            sim.tick();
+        }
+        const double us = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n * 1e6;
+        const auto t1 = std::chrono::steady_clock::now();
+        for (int i = 0; i < n; ++i) {
+            Diagnostics d;
+            resolveWorld("obstacle-course", d);
+        }
+        const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / n * 1e6;
+        std::printf("\nset-up: %.0f us per Simulation (obstacle-course, incl. first tick), %.0f us per world load\n",
+                    us, load);
+    }
+
     // Physics step: cost on the course, and contact accuracy against a 1 ms reference: where the
     // robot first touches a wall at 0.5 m/s (bump packet) and where it rests pushing against it.
     std::printf("\nphysics step: cost (obstacle-course, bump-turn, robot) and contact accuracy\n");
