@@ -20,7 +20,6 @@ KsBaseControl ks_drive_from_wheels(int16_t left_mm_s, int16_t right_mm_s)
     KsBaseControl cmd;
     const double l = left_mm_s;
     const double r = right_mm_s;
-    const double half_base = KS_WHEEL_BASE_MM / 2.0;
 
     if (left_mm_s == right_mm_s) {
         cmd.speed_mm_s = left_mm_s;
@@ -41,18 +40,43 @@ KsBaseControl ks_drive_from_wheels(int16_t left_mm_s, int16_t right_mm_s)
             cmd.radius_mm = 0;
             return cmd;
         }
-        if (fabs(radius) < 1.5) {
-            /* |R| rounds to 0 or 1: as good as a spin about the centre. */
-            cmd.speed_mm_s = clamp_i16((r - l) / 2.0);
-            cmd.radius_mm = 1;
-            return cmd;
-        }
-        cmd.radius_mm = clamp_i16(radius);
-        /* Speed refers to the outer wheel for the rounded radius, so the firmware's arc keeps omega. */
+        /* The firmware only takes whole mm and mm/s. Candidates: the two nearest radii (0 and 1
+         * mean straight and spin, so they are not arcs) with speeds around the outer wheel's, and
+         * a spin for |R| < 2; keep the one whose wheel speeds come closest to l and r. */
         {
-            const double omega = (r - l) / KS_WHEEL_BASE_MM; /* rad/s */
-            const double rr = cmd.radius_mm;
-            cmd.speed_mm_s = clamp_i16(rr > 0 ? (rr + half_base) * omega : (rr - half_base) * omega);
+            double best = -1.0;
+            const double outer = radius > 0 ? r : l;
+            int k;
+            int ds;
+            for (k = 0; k < 3; k++) {
+                double rr;
+                double base;
+                if (k == 2) {
+                    if (fabs(radius) >= 2.0)
+                        continue;
+                    rr = 1.0;
+                    base = (r - l) / 2.0;
+                } else {
+                    rr = k ? ceil(radius) : floor(radius);
+                    base = outer;
+                    if (rr == 0.0 || rr == 1.0 || fabs(rr) > 32767.0)
+                        continue;
+                }
+                for (ds = -2; ds <= 2; ds++) {
+                    KsBaseControl c;
+                    double wl;
+                    double wr;
+                    double err;
+                    c.radius_mm = (int16_t)rr;
+                    c.speed_mm_s = clamp_i16(floor(base + 0.5) + ds);
+                    ks_drive_to_wheels(c, &wl, &wr);
+                    err = fmax(fabs(wl - l), fabs(wr - r));
+                    if (best < 0.0 || err < best) {
+                        best = err;
+                        cmd = c;
+                    }
+                }
+            }
         }
         return cmd;
     }
