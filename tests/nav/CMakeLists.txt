@@ -1,3 +1,24 @@
 # tests/nav: codec, drive/odometry/loop unit tests; kobuki-robot against a simulated Kobuki on a pty.
 ks_add_gtest(nav_codec_test SOURCES codec_test.cpp LIBS ks_nav)
 ks_add_gtest(nav_motion_test SOURCES motion_test.cpp LIBS ks_nav)
+
+if(TARGET kobuki-robot)
+  find_program(KS_QEMU_ARM_PATH qemu-arm)
+  if(NOT KS_QEMU_ARM_PATH)
+    set(KS_QEMU_ARM_PATH "")
+  endif()
+  if(NOT KS_ARM_CC_PATH)
+    set(KS_ARM_CC_PATH "")
+  endif()
+  ks_add_gtest(nav_robot_test SOURCES robot_pty_test.cpp student_compile_test.cpp LIBS ks_nav)
+  target_compile_definitions(nav_robot_test PRIVATE
+    KS_HOST_ROBOT="$<TARGET_FILE:kobuki-robot>"
+    KS_ARM_ROBOT="${KS_ARM_ROBOT}"
+    KS_QEMU_ARM="${KS_QEMU_ARM_PATH}"
+    KS_ARM_CC="${KS_ARM_CC_PATH}"
+    KS_HOST_CC="${CMAKE_C_COMPILER}")
+  add_dependencies(nav_robot_test kobuki-robot)
+  if(TARGET ks_nav_arm)
+    add_dependencies(nav_robot_test ks_nav_arm)
+  endif()
+endif()
