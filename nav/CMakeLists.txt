@@ -9,6 +9,14 @@ else()
   set(KS_NAV_STANDALONE OFF)
 endif()
 
+# Extra flags for every nav target (the ARM build sets -Wall -Wextra -Werror here; not through
+# CMAKE_C_FLAGS, which would replace the toolchain's -march/-mfpu/-mfloat-abi flags).
+set(KS_NAV_EXTRA_C_FLAGS "" CACHE STRING "Extra C flags for all nav targets, space-separated")
+if(KS_NAV_EXTRA_C_FLAGS)
+  separate_arguments(ks_nav_extra UNIX_COMMAND "${KS_NAV_EXTRA_C_FLAGS}")
+  add_compile_options(${ks_nav_extra})
+endif()
+
 # ---- the student compile rule (one place; exported to ks/student_flags.h and a text file) ----
 set(KS_STUDENT_C_FLAGS "-std=gnu99 -include stdint.h -include stdbool.h" CACHE STRING
     "Flags before every student C file (simulator and deploy); see nav/student_flags.h.in")
@@ -107,7 +115,7 @@ if(NOT KS_NAV_STANDALONE AND NOT CMAKE_CROSSCOMPILING AND KS_BUILD_ARM)
         -DKS_ARM_CC=${KS_ARM_CC_PATH}
         -DCMAKE_BUILD_TYPE=Release
         -DKS_WARNINGS_AS_ERRORS=ON
-        "-DCMAKE_C_FLAGS=-Wall -Wextra -Werror"
+        "-DKS_NAV_EXTRA_C_FLAGS=-Wall -Wextra -Werror"
         -DKS_STUDENT_C_FLAGS=${KS_STUDENT_C_FLAGS}
       BUILD_COMMAND ${CMAKE_COMMAND} --build ${KS_ARM_BUILD_DIR}
                     --target kobuki-robot ks_nav ks_robot_runtime ks_nav_compat

@@ -7,6 +7,10 @@ if(TARGET kobuki-robot)
   if(NOT KS_QEMU_ARM_PATH)
     set(KS_QEMU_ARM_PATH "")
   endif()
+  find_program(KS_ARM_READELF_PATH arm-linux-gnueabi-readelf)
+  if(NOT KS_ARM_READELF_PATH)
+    set(KS_ARM_READELF_PATH "")
+  endif()
   if(NOT KS_ARM_CC_PATH)
     set(KS_ARM_CC_PATH "")
   endif()
@@ -16,6 +20,7 @@ if(TARGET kobuki-robot)
     KS_ARM_ROBOT="${KS_ARM_ROBOT}"
     KS_QEMU_ARM="${KS_QEMU_ARM_PATH}"
     KS_ARM_CC="${KS_ARM_CC_PATH}"
+    KS_ARM_READELF="${KS_ARM_READELF_PATH}"
     KS_HOST_CC="${CMAKE_C_COMPILER}")
   add_dependencies(nav_robot_test kobuki-robot)
   if(TARGET ks_nav_arm)

@@ -76,3 +76,25 @@ TEST(navStudentCompile, CourseStyleControllerLinksForArmAndRuns)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(navArmBuild, KobukiRobotIsAStaticArmv7SoftFloatBinary)
+{
+    ASSERT_FALSE(std::string(KS_ARM_ROBOT).empty())
+        << "the ARM kobuki-robot was not built (arm-linux-gnueabi-gcc missing at configure time)";
+    ASSERT_FALSE(std::string(KS_ARM_READELF).empty()) << "arm-linux-gnueabi-readelf not found";
+    auto [code, attrs] = sh(std::string(KS_ARM_READELF) + " -A " + KS_ARM_ROBOT);
+    ASSERT_EQ(code, 0) << attrs;
+    EXPECT_NE(attrs.find("Tag_CPU_arch: v7"), std::string::npos)
+        << "kobuki-robot must target ARMv7-A (the myRIO's Cortex-A9):\n" << attrs;
+    EXPECT_NE(attrs.find("Tag_FP_arch: VFPv3"), std::string::npos) << attrs;
+    EXPECT_EQ(attrs.find("Tag_ABI_VFP_args"), std::string::npos)
+        << "kobuki-robot must use the soft-float calling convention (softfp), as NI's libraries:\n"
+        << attrs;
+    auto [fcode, info] = sh(std::string("file ") + KS_ARM_ROBOT);
+    EXPECT_NE(info.find("statically linked"), std::string::npos)
+        << "a dynamic binary cannot start on NI Linux RT's old glibc: " << info;
+}
+
+}  // namespace
