@@ -14,15 +14,20 @@ if(TARGET kobuki-robot)
   if(NOT KS_ARM_CC_PATH)
     set(KS_ARM_CC_PATH "")
   endif()
+  # A robot program around a faulty controller (never writes its outputs).
+  add_executable(nav_unwritten_robot data/unwritten_controller.c)
+  target_link_libraries(nav_unwritten_robot PRIVATE ks_robot_runtime ks_nav_compat ks_nav)
+  ks_set_warnings(nav_unwritten_robot)
   ks_add_gtest(nav_robot_test SOURCES robot_pty_test.cpp student_compile_test.cpp LIBS ks_nav)
   target_compile_definitions(nav_robot_test PRIVATE
     KS_HOST_ROBOT="$<TARGET_FILE:kobuki-robot>"
+    KS_UNWRITTEN_ROBOT="$<TARGET_FILE:nav_unwritten_robot>"
     KS_ARM_ROBOT="${KS_ARM_ROBOT}"
     KS_QEMU_ARM="${KS_QEMU_ARM_PATH}"
     KS_ARM_CC="${KS_ARM_CC_PATH}"
     KS_ARM_READELF="${KS_ARM_READELF_PATH}"
     KS_HOST_CC="${CMAKE_C_COMPILER}")
-  add_dependencies(nav_robot_test kobuki-robot)
+  add_dependencies(nav_robot_test kobuki-robot nav_unwritten_robot)
   if(TARGET ks_nav_arm)
     add_dependencies(nav_robot_test ks_nav_arm)
   endif()

@@ -47,6 +47,7 @@ struct Script {
     double release_s = 1.3;        // B0 up
     double feedback_until_s = 1e9; // stop streaming feedback here (feedback timeout test)
     double sigterm_s = 1e9;        // send SIGTERM here
+    double close_pty_s = 1e9;      // close the pty master here (serial error test)
     double give_up_s = 20.0;       // kill the program if it is still running
 };
 
@@ -194,14 +195,20 @@ RunResult runRobot(std::vector<std::string> argv, const Script &script)
         std::this_thread::sleep_until(t0 + std::chrono::milliseconds(tick * KS_FEEDBACK_PERIOD_MS));
         const double t = std::chrono::duration<double>(Clock::now() - t0).count();
         kobuki.now_s = t;
-        drainMaster(master, kobuki);
+        if (master >= 0 && t >= script.close_pty_s) {
+            close(master);   // the robot's side of the line hangs up
+            master = -1;
+        }
+        if (master >= 0)
+            drainMaster(master, kobuki);
         kobuki.step(dt);
 
         int status = 0;
         if (waitpid(pid, &status, WNOHANG) == pid) {
             res.exit_s = t;
             res.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-            drainMaster(master, kobuki);
+            if (master >= 0)
+                drainMaster(master, kobuki);
             break;
         }
         if (t >= script.give_up_s) {
@@ -213,7 +220,7 @@ RunResult runRobot(std::vector<std::string> argv, const Script &script)
             kill(pid, SIGTERM);
             res.sigterm_sent_s = t;
         }
-        if (t < script.feedback_until_s) {
+        if (master >= 0 && t < script.feedback_until_s) {
             const bool b0 = t >= script.press_s && t < script.release_s;
             pressed = pressed || b0;
             if (pressed && !b0 && res.release_sent_s < 0)
@@ -229,7 +236,8 @@ RunResult runRobot(std::vector<std::string> argv, const Script &script)
         }
     }
     close(slave);
-    close(master);
+    if (master >= 0)
+        close(master);
     res.log = readFile(logPath);
     unlink(logPath.c_str());
     return res;
@@ -375,6 +383,22 @@ TEST_P(navRobot, FeedbackTimeoutStopsTheWheelsAndExits)
     EXPECT_NE(r.log.find("no valid feedback packet"), std::string::npos) << describe(r);
 }
 
+TEST_P(navRobot, SerialHangUpEndsTheProgramWithExitCode4)
+{
+    const RobotBinary bin = robotBinary(GetParam());
+    ASSERT_TRUE(bin.missing.empty()) << bin.missing;
+    Script script;
+    script.close_pty_s = 1.5;
+    script.give_up_s = 6.0;
+    const RunResult r = runRobot(bin.argv, script);
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    ASSERT_GE(r.exit_code, 0) << "kobuki-robot kept running on a dead serial line; " << describe(r);
+    EXPECT_EQ(r.exit_code, 4) << "exit code 4 means a serial error; " << describe(r);
+    EXPECT_LT(r.exit_s - script.close_pty_s, 1.0) << "a hang-up must be noticed at once";
+    EXPECT_NE(r.log.find("/dev/pts/"), std::string::npos) << "the message names the device; "
+                                                          << describe(r);
+}
+
 INSTANTIATE_TEST_SUITE_P(Builds, navRobot, ::testing::Values("host", "arm"),
                          [](const ::testing::TestParamInfo<std::string> &i) { return i.param; });
 
@@ -413,6 +437,33 @@ TEST(navRobotCli, BadArgumentsAndMissingDeviceAreClearErrors)
     std::tie(code, out) = run("--serial /nonexistent/ttyKS");
     EXPECT_EQ(code, 3) << "a missing serial device is exit code 3";
     EXPECT_NE(out.find("/nonexistent/ttyKS"), std::string::npos) << "the error names the path";
+}
+
+}  // namespace
+
+namespace {
+
+TEST(navRobotFaults, UnwrittenOutputsStopTheWheelsAreLoggedRateLimitedAndTheRobotKeepsRunning)
+{
+    Script script;
+    script.press_s = 0.3;
+    script.release_s = 0.5;
+    script.sigterm_s = 4.6;
+    const RunResult r = runRobot({KS_UNWRITTEN_ROBOT, "--verbose"}, script);
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    ASSERT_GE(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(r.exit_code, 0) << "a controller fault must not end the program; " << describe(r);
+    ASSERT_GE(r.commands.size(), 40u) << "commands must keep coming despite the fault";
+    for (const Received &c : r.commands)
+        ASSERT_EQ(c.speed, 0) << "a controller that writes no outputs must never move the robot";
+    size_t lines = 0;
+    for (size_t pos = r.log.find("did not write"); pos != std::string::npos;
+         pos = r.log.find("did not write", pos + 1))
+        lines++;
+    EXPECT_GE(lines, 2u) << "the fault must be reported (again after 2 s); " << describe(r);
+    EXPECT_LE(lines, 4u) << "~55 faulty periods in 4.5 s must be rate-limited; " << describe(r);
+    EXPECT_NE(r.log.find("similar messages suppressed"), std::string::npos) << describe(r);
+    EXPECT_NE(r.log.find("netDistance="), std::string::npos) << "--verbose logs every period";
 }
 
 }  // namespace
