@@ -115,6 +115,8 @@ if(NOT KS_NAV_STANDALONE AND NOT CMAKE_CROSSCOMPILING AND KS_BUILD_ARM)
         -DKS_ARM_CC=${KS_ARM_CC_PATH}
         -DCMAKE_BUILD_TYPE=Release
         -DKS_WARNINGS_AS_ERRORS=ON
+        # Same as the toolchain's CMAKE_C_FLAGS_INIT; explicit so a stale cache cannot drop them.
+        "-DCMAKE_C_FLAGS=${KS_ARM_C_FLAGS}"
         "-DKS_NAV_EXTRA_C_FLAGS=-Wall -Wextra -Werror"
         -DKS_STUDENT_C_FLAGS=${KS_STUDENT_C_FLAGS}
       BUILD_COMMAND ${CMAKE_COMMAND} --build ${KS_ARM_BUILD_DIR}
