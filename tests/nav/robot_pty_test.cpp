@@ -449,11 +449,14 @@ TEST(navRobotFaults, UnwrittenOutputsStopTheWheelsAreLoggedRateLimitedAndTheRobo
     script.press_s = 0.3;
     script.release_s = 0.5;
     script.sigterm_s = 4.6;
-    const RunResult r = runRobot({KS_UNWRITTEN_ROBOT, "--verbose"}, script);
+    const RunResult r = runRobot({KS_UNWRITTEN_ROBOT, "--verbose", "--period-ms", "40"}, script);
     ASSERT_TRUE(r.error.empty()) << r.error;
     ASSERT_GE(r.exit_code, 0) << describe(r);
     EXPECT_EQ(r.exit_code, 0) << "a controller fault must not end the program; " << describe(r);
     ASSERT_GE(r.commands.size(), 40u) << "commands must keep coming despite the fault";
+    const double meanPeriodMs = 1000.0 * (r.commands.back().t_s - r.commands.front().t_s) /
+                                double(r.commands.size() - 1);
+    EXPECT_NEAR(meanPeriodMs, 40.0, 12.0) << "--period-ms 40 must send a command every 40 ms";
     for (const Received &c : r.commands)
         ASSERT_EQ(c.speed, 0) << "a controller that writes no outputs must never move the robot";
     size_t lines = 0;
@@ -461,7 +464,7 @@ TEST(navRobotFaults, UnwrittenOutputsStopTheWheelsAreLoggedRateLimitedAndTheRobo
          pos = r.log.find("did not write", pos + 1))
         lines++;
     EXPECT_GE(lines, 2u) << "the fault must be reported (again after 2 s); " << describe(r);
-    EXPECT_LE(lines, 4u) << "~55 faulty periods in 4.5 s must be rate-limited; " << describe(r);
+    EXPECT_LE(lines, 4u) << "~100 faulty periods in 4 s must be rate-limited; " << describe(r);
     EXPECT_NE(r.log.find("similar messages suppressed"), std::string::npos) << describe(r);
     EXPECT_NE(r.log.find("netDistance="), std::string::npos) << "--verbose logs every period";
 }

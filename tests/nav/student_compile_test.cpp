@@ -30,6 +30,19 @@ std::pair<int, std::string> sh(const std::string &cmd)
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+// True when readelf says: an ARM ELF file without a dynamic section (statically linked).
+bool isStaticArm(const std::string &path)
+{
+    if (std::string(KS_ARM_READELF).empty())
+        return false;
+    auto [hcode, header] = sh(std::string(KS_ARM_READELF) + " -h " + path);
+    auto [dcode, dynamic] = sh(std::string(KS_ARM_READELF) + " -d " + path);
+    const size_t machine = header.find("Machine:");
+    return hcode == 0 && machine != std::string::npos &&
+           header.find("ARM", machine) < header.find('\n', machine) &&
+           dynamic.find("There is no dynamic section") != std::string::npos;
+}
+
 std::string includes()
 {
     return std::string(" -I") + KS_NAV_INCLUDE_DIR + " -I" + KS_NAV_COMPAT_INCLUDE_DIR + " ";
@@ -65,9 +78,7 @@ TEST(navStudentCompile, CourseStyleControllerLinksForArmAndRuns)
                             " -o " + exe;
     auto [code, out] = sh(cmd);
     ASSERT_EQ(code, 0) << "the ARM link of a course-style controller failed:\n" << cmd << "\n" << out;
-    auto [fcode, info] = sh("file " + exe);
-    EXPECT_NE(info.find("ARM"), std::string::npos) << info;
-    EXPECT_NE(info.find("statically linked"), std::string::npos) << info;
+    EXPECT_TRUE(isStaticArm(exe)) << exe << " must be a static ARM executable";
     ASSERT_FALSE(std::string(KS_QEMU_ARM).empty()) << "qemu-arm was not found (install qemu-user)";
     auto [hcode, help] = sh(std::string(KS_QEMU_ARM) + " -cpu cortex-a9 " + exe + " --help");
     EXPECT_EQ(hcode, 0) << help;
@@ -92,9 +103,9 @@ TEST(navArmBuild, KobukiRobotIsAStaticArmv7SoftFloatBinary)
     EXPECT_EQ(attrs.find("Tag_ABI_VFP_args"), std::string::npos)
         << "kobuki-robot must use the soft-float calling convention (softfp), as NI's libraries:\n"
         << attrs;
-    auto [fcode, info] = sh(std::string("file ") + KS_ARM_ROBOT);
-    EXPECT_NE(info.find("statically linked"), std::string::npos)
-        << "a dynamic binary cannot start on NI Linux RT's old glibc: " << info;
+    EXPECT_TRUE(isStaticArm(KS_ARM_ROBOT))
+        << "kobuki-robot must be statically linked: a dynamic binary cannot start on NI Linux "
+           "RT's old glibc";
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ typedef struct KsDecoderStats {
 
 /** Decoder state: zero-initialise or call ks_decoder_init. Holds at most one frame's bytes. */
 typedef struct KsDecoder {
-    uint8_t buf[KS_FRAME_MAX_BYTES];
+    uint8_t buf[KS_FRAME_MAX_BYTES]; /**< the current candidate frame, from its 0xAA */
     size_t used;                /**< bytes of the current candidate frame in buf */
     int dropping;               /**< 1 while inside a run of discarded bytes (one resync per run) */
     KsDecoderStats stats;
@@ -45,6 +45,7 @@ typedef struct KsDecoder {
 /** Called for every valid frame, in stream order; payload is LEN bytes (sub-payloads). */
 typedef void (*KsFrameHandler)(void *user, const uint8_t *payload, size_t len);
 
+/** Empties the decoder and zeroes its counters. */
 void ks_decoder_init(KsDecoder *dec);
 
 /**
@@ -52,6 +53,7 @@ void ks_decoder_init(KsDecoder *dec);
  * complete valid frame. After garbage, a bad LEN, a bad checksum or an inconsistent sub-payload
  * the decoder rescans from the byte after the rejected header, so a real frame hidden inside a
  * false candidate is still found. Returns the number of frames delivered by this call.
+ * on_frame may be NULL (frames are only counted) and must not push into the same decoder.
  */
 size_t ks_decoder_push(KsDecoder *dec, const uint8_t *data, size_t len, KsFrameHandler on_frame,
                        void *user);
@@ -221,14 +223,15 @@ typedef struct KsCommandList {
 /** Parses a host -> robot payload. Returns 1 if consistent, 0 otherwise (list holds what came before). */
 int ks_command_parse(const uint8_t *payload, size_t len, KsCommandList *list);
 
-/* Frame writer for frames with several sub-payloads (LEN always covers all of them). */
+/** Frame writer for frames with several sub-payloads (LEN always covers all of them). */
 typedef struct KsFrameWriter {
-    uint8_t *buf;
-    size_t cap;
-    size_t used;
+    uint8_t *buf;                 /**< the caller's buffer */
+    size_t cap;                   /**< its size */
+    size_t used;                  /**< bytes written so far, header included */
     int failed;                   /**< 1 once something did not fit */
 } KsFrameWriter;
 
+/** Starts a frame in buf (cap bytes); nothing is valid in buf until ks_frame_end. */
 void ks_frame_begin(KsFrameWriter *w, uint8_t *buf, size_t cap);
 /** Appends one sub-payload ID SIZE DATA; marks the writer failed if it does not fit. */
 void ks_frame_add(KsFrameWriter *w, uint8_t id, const uint8_t *data, uint8_t size);
