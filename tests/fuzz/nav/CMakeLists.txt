@@ -1,6 +1,7 @@
 # tests/fuzz/nav: libFuzzer target for the Kobuki frame decoder; a 10 s ctest run on the seed corpus.
-add_executable(fuzz_nav_decoder fuzz_decoder.c)
-target_link_libraries(fuzz_nav_decoder PRIVATE ks_nav)
+# The codec is compiled into the target (not linked from ks_nav) so libFuzzer sees its coverage.
+add_executable(fuzz_nav_decoder fuzz_decoder.c ${PROJECT_SOURCE_DIR}/nav/src/codec.c)
+target_include_directories(fuzz_nav_decoder PRIVATE $<TARGET_PROPERTY:ks_nav,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(fuzz_nav_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_nav_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
 ks_set_warnings(fuzz_nav_decoder)
