@@ -2,11 +2,12 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ks/sim/debug_draw.h"   // simulation.h uses DebugDraw without including it
 #include "ks/sim/diagnostic.h"
 #include "ks/sim/simulation.h"
 #include "ks/sim/trace.h"
@@ -17,27 +18,50 @@ namespace ks::sim {
 struct ControllerBuild {
     bool ok = false;
     std::string sourcePath;          ///< the student's .c (diagnostics point here, never at copies)
+    std::vector<std::string> sources;  ///< every .c compiled (the student's first, then its folder's)
     std::string modulePath;          ///< built shared object, owned by the build dir
     std::string buildDir;
+    bool ownsBuildDir = false;       ///< true when buildController made a temp dir (discardBuild removes it)
     Diagnostics diagnostics;         ///< file:line:column errors and warnings from the compiler
     std::string compilerOutput;      ///< raw, for the console
+    std::string commandLine;         ///< the compiler invocation, for the console
     double compileTime_s = 0.0;
 };
 
 struct BuildOptions {
-    std::string compiler = "cc";     ///< system C compiler (env KS_CC overrides)
+    std::string compiler;            ///< empty = env KS_CC, else "cc"
     std::vector<std::string> extraFlags;
     std::string buildDir;            ///< empty = a fresh temp dir
+    std::string navDir;              ///< empty = navRuntimeDir()
 };
 
 /**
- * Compiles `source` (+ any other .c beside it) against the course headers, looked up
- * case-insensitively, with the robustness rules of course-interface.md.
+ * Compiles `source` (+ any other .c beside it that does not define the controller or main)
+ * against the course headers, with the robustness rules of course-interface.md: headers looked
+ * up case-insensitively, Windows include paths mapped by base name, `#define int16_t short`
+ * tolerated, printf without <stdio.h>, myRIO calls linked to stubs. The older 7-parameter
+ * prototype and a missing KobukiNavigationStatechart are rejected with a diagnostic.
  */
 ControllerBuild buildController(const std::string &source, const BuildOptions &options = {});
 
+/** Removes the temp dir of a build made by buildController (no-op for a caller-given dir). */
+void discardBuild(ControllerBuild &build);
+
+/**
+ * Folder with the course headers (include/) and the myRIO compatibility layer (compat/):
+ * env KS_NAV_DIR, else resourcesDir()/nav (installed: share/kobuki-studio/nav), else
+ * resourcesDir()/../nav, else the source tree's nav/.
+ */
+std::string navRuntimeDir();
+
+/** Path of the ks-sim-worker executable: env KS_WORKER, else beside the running executable, else the build tree's. */
+std::string workerExecutable();
+
 /** How a run ended. */
 enum class RunEnd { Completed, AbnormalTermination, StoppedAtBreak, WorkerError };
+
+/** What ended an abnormal run (RunOutcome::fault). */
+enum class FaultKind { None, Signal, Exit, Watchdog, WallTimeout, LoopFault };
 
 /** One line the controller printed, with the simulated time it appeared. */
 struct ConsoleLine {
@@ -49,43 +73,58 @@ struct ConsoleLine {
 struct RunSpec {
     std::string worldPath;           ///< world JSON file (the worker loads it)
     SimConfig config;
-    double duration_s = 60.0;
+    double duration_s = 60.0;        ///< simulated; interactive runs: 0 = until stopped
     double watchdog_s = 0.010;       ///< CPU time allowed per controller call
     int maxConsoleLinesPerSecond = 50;  ///< per simulated second; the rest are counted as dropped
+    double wallTimeout_s = 0.0;      ///< batch: wall-clock guard, 0 = 5 s + 5 % of duration
 };
 
 struct RunOutcome {
     RunEnd end = RunEnd::Completed;
-    std::vector<TraceRow> rows;
+    FaultKind fault = FaultKind::None;
+    std::vector<TraceRow> rows;      ///< every completed tick, in order
     std::vector<ConsoleLine> console;
     uint64_t droppedConsoleLines = 0;
     std::string message;             ///< "abnormal termination at t = 12.34 s (SIGSEGV: segmentation fault)"
     int signal = 0;                  ///< terminating signal, 0 if none
     int exitCode = 0;                ///< when the controller called exit()
+    uint32_t loopFaults = 0;         ///< KS_FAULT_* bits when fault == LoopFault
     double endTime_s = 0.0;          ///< simulated time when the run ended
     double wall_s = 0.0;             ///< wall time of the run (worker start to end)
+    /** The inputs of the controller call that failed (sensors, net values, accel; outputs 0). */
+    std::optional<TraceRow> faultRow;
 };
 
 /** Runs a built controller in a fresh worker process and waits for the outcome. Never throws for student faults. */
 RunOutcome runIsolated(const ControllerBuild &build, const RunSpec &spec);
 
 /**
- * An interactive worker for the GUI: ticks on demand, buttons, restarts. Rows arrive in order.
- * Every call returns promptly; a dead worker shows as ended() with the outcome's message.
+ * An interactive worker for the GUI: ticks on demand, buttons, stop. Rows arrive in order.
+ * Every call returns promptly (no call waits for the worker); poll it from a timer. A dead
+ * worker shows as ended() with the outcome's message. Commands are applied in the order given:
+ * a setButton() after advance(n) takes effect after those n ticks.
  */
 class InteractiveRun {
 public:
     InteractiveRun(const ControllerBuild &build, const RunSpec &spec);
-    ~InteractiveRun();
+    ~InteractiveRun();  ///< stops the worker (kills it after a short grace period)
     InteractiveRun(const InteractiveRun &) = delete;
     InteractiveRun &operator=(const InteractiveRun &) = delete;
 
+    /** Starts the worker; false with error set if it cannot start. */
     bool start(std::string *error);
     /** Asks for n more ticks; returns the rows produced so far (may be fewer than n while running). */
     std::vector<TraceRow> advance(uint32_t ticks);
+    /** Rows produced since the last call, without asking for more. */
+    std::vector<TraceRow> poll();
+    /** Presses (down) or releases a button (0 = B0 Play). */
     void setButton(int button, bool down);
+    /** Ticks asked for and not yet produced. */
+    uint64_t pendingTicks() const;
+    /** Ends the run now (outcome: Completed at the current time). */
+    void stop();
     bool ended() const;
-    const RunOutcome &outcome() const;     ///< valid once ended()
+    const RunOutcome &outcome() const;     ///< valid once ended(); rows are those not yet polled
     std::vector<ConsoleLine> takeConsole();
 
 private:

@@ -1,0 +1,469 @@
+// runIsolated and InteractiveRun: start ks-sim-worker on a shared region, supervise it, explain how it ended.
+#include "ks/sim/isolated_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include <unistd.h>
+
+extern "C" {
+#include "ks/kobuki.h"
+#include "ks/loop.h"
+}
+#include "shm_layout.h"
+#include "worker_process.h"
+
+namespace fs = std::filesystem;
+
+namespace ks::sim {
+namespace iso = isolation;
+namespace {
+
+constexpr double kInteractiveCallLimit_s = 3.0;   ///< wall time one call may block in the GUI
+
+double periodOf(KsProfile profile)
+{
+    return (profile == KS_PROFILE_CYBERSIM ? KS_CYBERSIM_PERIOD_MS : KS_ROBOT_PERIOD_MS) / 1000.0;
+}
+
+std::string fixed2(double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
+}
+
+std::string describeSignal(int sig, bool stackOverflow)
+{
+    switch (sig) {
+    case SIGSEGV:
+        return stackOverflow ? "SIGSEGV: stack overflow" : "SIGSEGV: segmentation fault";
+    case SIGABRT: return "SIGABRT: aborted";
+    case SIGFPE: return "SIGFPE: arithmetic exception";
+    case SIGBUS: return "SIGBUS: bus error";
+    case SIGILL: return "SIGILL: illegal instruction";
+    default: return iso::signalName(sig);
+    }
+}
+
+/** Creates and fills the region for one run. */
+bool prepareRegion(iso::SharedRegion &region, const ControllerBuild &build, const RunSpec &spec,
+                   iso::WorkerMode mode, std::string *error)
+{
+    const double period = periodOf(spec.config.profile);
+    uint64_t rows = 0, console = 0;
+    if (mode == iso::WorkerMode::Batch) {
+        rows = uint64_t(std::ceil(std::max(spec.duration_s, 0.0) / period)) + 4;
+        console = spec.maxConsoleLinesPerSecond > 0
+                      ? uint64_t(spec.maxConsoleLinesPerSecond) * uint64_t(std::ceil(spec.duration_s) + 1) + 16
+                      : 65536;
+        console = std::min<uint64_t>(console, 65536);
+    } else {
+        rows = 16384;
+        console = 4096;
+    }
+    size_t rowOffset = 0, consoleOffset = 0;
+    const size_t bytes = iso::shmBytes(rows, console, &rowOffset, &consoleOffset);
+    if (!region.create(bytes, error))
+        return false;
+    auto *h = new (region.data()) iso::ShmHeader();   // zeroed memory; atomics start at 0
+    h->magic = iso::kShmMagic;
+    h->version = iso::kShmVersion;
+    h->totalBytes = bytes;
+    h->rowCapacity = rows;
+    h->rowOffset = rowOffset;
+    h->consoleCapacity = console;
+    h->consoleOffset = consoleOffset;
+    h->period_s = period;
+    iso::ShmSpec &s = h->spec;
+    if (build.modulePath.size() >= sizeof s.modulePath || spec.worldPath.size() >= sizeof s.worldPath) {
+        *error = "path too long";
+        return false;
+    }
+    std::strcpy(s.modulePath, build.modulePath.c_str());
+    std::strcpy(s.worldPath, spec.worldPath.c_str());
+    s.mode = uint32_t(mode);
+    s.profile = int32_t(spec.config.profile);
+    s.seed = spec.config.seed;
+    s.physicsStep_s = spec.config.physicsStep_s;
+    s.noise = spec.config.noise ? 1 : 0;
+    s.useWorldPresses = spec.config.useWorldPresses ? 1 : 0;
+    s.pressCount = uint32_t(std::min(spec.config.presses.size(), iso::kMaxPresses));
+    for (uint32_t i = 0; i < s.pressCount; ++i) {
+        const PressDef &p = spec.config.presses[i];
+        s.presses[i] = iso::ShmPress{p.button, p.at_s, p.hold_s};
+    }
+    s.duration_s = spec.duration_s;
+    s.watchdog_s = spec.watchdog_s;
+    s.maxConsoleLinesPerSecond = spec.maxConsoleLinesPerSecond;
+    return true;
+}
+
+bool spawnWorker(iso::WorkerProcess &proc, const iso::SharedRegion &region, bool interactive,
+                 std::string *error)
+{
+    const std::string exe = workerExecutable();
+    if (access(exe.c_str(), X_OK) != 0) {
+        *error = "the simulator worker " + exe + " is missing or not executable (set KS_WORKER)";
+        return false;
+    }
+    // A sanitized worker must leave faults to its own handlers and not report student leaks.
+    std::string asan = "handle_segv=0:handle_sigbus=0:handle_sigfpe=0:handle_abort=0:handle_sigill=0:"
+                       "allow_user_segv_handler=1:detect_leaks=0";
+    if (const char *old = std::getenv("ASAN_OPTIONS"); old && *old)
+        asan = std::string(old) + ":" + asan;
+    std::vector<std::string> env = {"ASAN_OPTIONS=" + asan};
+    return proc.spawn(exe, {"--parent", std::to_string(getpid())}, env, region, interactive, error);
+}
+
+/** Copies new rows out of the ring and marks them read. */
+void drainRows(iso::ShmHeader *h, std::vector<TraceRow> *out)
+{
+    const uint64_t w = h->rowsWritten.load(std::memory_order_acquire);
+    uint64_t r = h->rowsRead.load(std::memory_order_relaxed);
+    const TraceRow *rows = iso::shmRows(h);
+    for (; r < w; ++r)
+        out->push_back(rows[r % h->rowCapacity]);
+    h->rowsRead.store(r, std::memory_order_release);
+}
+
+void drainConsole(iso::ShmHeader *h, std::vector<ConsoleLine> *out)
+{
+    const uint64_t w = h->consoleWritten.load(std::memory_order_acquire);
+    uint64_t r = h->consoleRead.load(std::memory_order_relaxed);
+    const iso::ShmConsoleLine *lines = iso::shmConsole(h);
+    for (; r < w; ++r) {
+        const iso::ShmConsoleLine &l = lines[r % h->consoleCapacity];
+        out->push_back(ConsoleLine{l.t_s, std::string(l.text, std::min<size_t>(l.length, iso::kConsoleLineBytes))});
+    }
+    h->consoleRead.store(r, std::memory_order_release);
+}
+
+/** After the worker ended: how, in the course's words. `lastRowTime_s` < 0 when no row exists. */
+void classify(iso::ShmHeader *h, const iso::ExitStatus &st, bool killedByGuard, double guard_s,
+              double lastRowTime_s, const RunSpec &spec, RunOutcome *o)
+{
+    const bool inCall = h->inController.load(std::memory_order_relaxed) != 0;
+    const auto status = iso::WorkerStatus(h->status.load(std::memory_order_acquire));
+    const double callTime = h->call.t_s;
+    o->endTime_s = std::max(lastRowTime_s, 0.0);
+    o->signal = st.signal;
+    auto abnormal = [&](FaultKind kind, const std::string &why, double t) {
+        o->end = RunEnd::AbnormalTermination;
+        o->fault = kind;
+        o->endTime_s = t;
+        o->message = "abnormal termination at t = " + fixed2(t) + " s (" + why + ")";
+        if (kind != FaultKind::LoopFault) {
+            TraceRow r = h->call;
+            r.leftCmd_mm_s = r.rightCmd_mm_s = 0;
+            o->faultRow = r;
+        }
+    };
+    auto workerError = [&](const std::string &why) {
+        o->end = RunEnd::WorkerError;
+        o->fault = FaultKind::None;
+        o->message = why;
+    };
+
+    if (killedByGuard) {
+        if (inCall)
+            abnormal(FaultKind::WallTimeout,
+                     "the controller did not return for " + fixed2(guard_s) +
+                         " s of wall time: sleeping or waiting in KobukiNavigationStatechart?",
+                     callTime);
+        else
+            workerError("the simulator worker did not finish within " + fixed2(guard_s) + " s");
+        return;
+    }
+    if (status == iso::WorkerStatus::Finished && st.exited && st.code == 0) {
+        switch (iso::EndReason(h->endReason.load(std::memory_order_relaxed))) {
+        case iso::EndReason::LoopFault:
+            o->loopFaults = h->loopFaults;
+            abnormal(FaultKind::LoopFault, ks_fault_describe(h->loopFaults), o->endTime_s);
+            return;
+        default:
+            o->end = RunEnd::Completed;
+            o->message = "completed at t = " + fixed2(o->endTime_s) + " s";
+            return;
+        }
+    }
+    if (status == iso::WorkerStatus::Error) {
+        workerError(std::string("cannot run the controller: ") +
+                    std::string(h->error, strnlen(h->error, sizeof h->error)));
+        return;
+    }
+    if (st.signal) {
+        if (h->watchdogFired.load(std::memory_order_relaxed)) {
+            char ms[32];
+            std::snprintf(ms, sizeof ms, "%g", spec.watchdog_s * 1000.0);
+            abnormal(FaultKind::Watchdog,
+                     std::string("watchdog: one call of KobukiNavigationStatechart ran for more than ") +
+                         ms + " ms of CPU time - an endless loop?",
+                     callTime);
+        } else if (inCall) {
+            abnormal(FaultKind::Signal, describeSignal(st.signal, h->stackOverflow != 0), callTime);
+        } else {
+            workerError("the simulator worker crashed (" + describeSignal(st.signal, false) +
+                        ") outside the controller; this is a Kobuki Studio bug, please report it");
+        }
+        return;
+    }
+    if (st.exited) {
+        if (inCall) {
+            o->exitCode = st.code;
+            abnormal(FaultKind::Exit, "the controller called exit(" + std::to_string(st.code) + ")",
+                     callTime);
+        } else {
+            workerError("the simulator worker exited unexpectedly (code " + std::to_string(st.code) + ")");
+        }
+    }
+}
+
+void appendPartialLine(iso::ShmHeader *h, RunOutcome *o)
+{
+    const uint32_t n = std::min<uint32_t>(h->partialLength, iso::kConsoleLineBytes);
+    if (n > 0)
+        o->console.push_back(ConsoleLine{h->call.t_s, std::string(h->partialLine, n)});
+    o->droppedConsoleLines = h->droppedConsole.load(std::memory_order_relaxed);
+}
+
+} // namespace
+
+std::string workerExecutable()
+{
+    if (const char *env = std::getenv("KS_WORKER"); env && *env)
+        return env;
+    std::error_code ec;
+    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        fs::path beside = exe.parent_path() / "ks-sim-worker";
+        if (fs::is_regular_file(beside, ec))
+            return beside.string();
+    }
+#ifdef KS_BUILD_WORKER_PATH
+    return KS_BUILD_WORKER_PATH;
+#else
+    return "ks-sim-worker";
+#endif
+}
+
+RunOutcome runIsolated(const ControllerBuild &build, const RunSpec &spec)
+{
+    RunOutcome o;
+    if (!build.ok) {
+        o.end = RunEnd::WorkerError;
+        o.message = "the controller did not compile";
+        return o;
+    }
+    const double t0 = iso::monotonicSeconds();
+    iso::SharedRegion region;
+    iso::WorkerProcess proc;
+    std::string error;
+    if (!prepareRegion(region, build, spec, iso::WorkerMode::Batch, &error) ||
+        !spawnWorker(proc, region, false, &error)) {
+        o.end = RunEnd::WorkerError;
+        o.message = error;
+        return o;
+    }
+    auto *h = static_cast<iso::ShmHeader *>(region.data());
+    const double guard = spec.wallTimeout_s > 0 ? spec.wallTimeout_s : 5.0 + 0.05 * spec.duration_s;
+    iso::ExitStatus st;
+    bool killed = false;
+    if (!proc.wait(guard, &st)) {
+        proc.kill(&st);
+        killed = true;
+    }
+    o.wall_s = iso::monotonicSeconds() - t0;
+    drainRows(h, &o.rows);
+    drainConsole(h, &o.console);
+    appendPartialLine(h, &o);
+    classify(h, st, killed, guard, o.rows.empty() ? -1.0 : o.rows.back().t_s, spec, &o);
+    return o;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct InteractiveRun::Impl {
+    ControllerBuild build;
+    RunSpec spec;
+    iso::SharedRegion region;
+    iso::WorkerProcess proc;
+    iso::ShmHeader *h = nullptr;
+    bool started = false;
+    bool ended = false;
+    RunOutcome outcome;
+    std::vector<TraceRow> rows;          ///< drained, not yet handed out
+    std::vector<ConsoleLine> console;
+    uint64_t requested = 0;
+    double lastRowTime_s = -1.0;
+    uint64_t watchedCall = 0;
+    double watchedSince_s = 0.0;
+
+    void drain()
+    {
+        const size_t before = rows.size();
+        drainRows(h, &rows);
+        if (rows.size() > before)
+            lastRowTime_s = rows.back().t_s;
+        drainConsole(h, &console);
+    }
+
+    void finish(const iso::ExitStatus &st, bool killedByGuard)
+    {
+        drain();
+        appendPartialLine(h, &outcome);
+        classify(h, st, killedByGuard, kInteractiveCallLimit_s, lastRowTime_s, spec, &outcome);
+        console.insert(console.end(), outcome.console.begin(), outcome.console.end());
+        outcome.console.clear();
+        ended = true;
+    }
+
+    /** Ends a worker stuck inside one call for too long (wall clock; the CPU watchdog misses sleeps). */
+    void guard()
+    {
+        if (h->inController.load(std::memory_order_relaxed) != 1) {   // not in a call (or loading)
+            watchedCall = 0;
+            return;
+        }
+        const uint64_t call = h->calls.load(std::memory_order_relaxed);
+        const double now = iso::monotonicSeconds();
+        if (call != watchedCall) {
+            watchedCall = call;
+            watchedSince_s = now;
+        } else if (now - watchedSince_s > kInteractiveCallLimit_s) {
+            iso::ExitStatus st;
+            proc.kill(&st);
+            finish(st, true);
+        }
+    }
+
+    /** Collects what the worker produced and notices its end; never blocks. */
+    void pump()
+    {
+        if (!started || ended)
+            return;
+        drain();
+        iso::ExitStatus st;
+        if (proc.poll(&st))
+            finish(st, false);
+        else
+            guard();
+    }
+};
+
+InteractiveRun::InteractiveRun(const ControllerBuild &build, const RunSpec &spec)
+    : m_impl(std::make_unique<Impl>())
+{
+    m_impl->build = build;
+    m_impl->spec = spec;
+}
+
+InteractiveRun::~InteractiveRun()
+{
+    stop();
+}
+
+bool InteractiveRun::start(std::string *error)
+{
+    Impl &d = *m_impl;
+    std::string err;
+    if (d.started) {
+        err = "already started";
+    } else if (!d.build.ok) {
+        err = "the controller did not compile";
+    } else if (prepareRegion(d.region, d.build, d.spec, iso::WorkerMode::Interactive, &err) &&
+               spawnWorker(d.proc, d.region, true, &err)) {
+        d.h = static_cast<iso::ShmHeader *>(d.region.data());
+        d.started = true;
+        return true;
+    }
+    if (error)
+        *error = err;
+    return false;
+}
+
+std::vector<TraceRow> InteractiveRun::advance(uint32_t ticks)
+{
+    Impl &d = *m_impl;
+    if (d.started && !d.ended && ticks > 0) {
+        iso::Command c{uint32_t(iso::CommandKind::Advance), ticks, 0, 0};
+        if (d.proc.send(&c, sizeof c))
+            d.requested += ticks;
+    }
+    return poll();
+}
+
+std::vector<TraceRow> InteractiveRun::poll()
+{
+    m_impl->pump();
+    std::vector<TraceRow> out;
+    out.swap(m_impl->rows);
+    return out;
+}
+
+void InteractiveRun::setButton(int button, bool down)
+{
+    Impl &d = *m_impl;
+    if (d.started && !d.ended) {
+        iso::Command c{uint32_t(iso::CommandKind::Button), 0, button, down ? 1 : 0};
+        d.proc.send(&c, sizeof c);
+    }
+}
+
+uint64_t InteractiveRun::pendingTicks() const
+{
+    const Impl &d = *m_impl;
+    if (!d.started || d.ended)
+        return 0;
+    const uint64_t produced = d.h->rowsWritten.load(std::memory_order_acquire);
+    return d.requested > produced ? d.requested - produced : 0;
+}
+
+void InteractiveRun::stop()
+{
+    Impl &d = *m_impl;
+    if (!d.started || d.ended)
+        return;
+    iso::Command c{uint32_t(iso::CommandKind::Quit), 0, 0, 0};
+    d.proc.send(&c, sizeof c);
+    d.proc.closeCommands();
+    iso::ExitStatus st;
+    // A worker busy in a long advance() or a stuck controller is killed after a short grace.
+    if (!d.proc.wait(0.2, &st))
+        d.proc.kill(&st);
+    d.finish(st, false);
+    if (d.outcome.end != RunEnd::AbnormalTermination || d.outcome.fault != FaultKind::LoopFault) {
+        // Ended on request: whatever the worker was doing, this is not a fault.
+        d.outcome = RunOutcome{};
+        d.outcome.endTime_s = std::max(d.lastRowTime_s, 0.0);
+        d.outcome.message = "stopped at t = " + fixed2(d.outcome.endTime_s) + " s";
+    }
+}
+
+bool InteractiveRun::ended() const
+{
+    Impl &d = *m_impl;
+    d.pump();   // rows stay buffered for the next poll()
+    return d.ended;
+}
+
+const RunOutcome &InteractiveRun::outcome() const
+{
+    return m_impl->outcome;
+}
+
+std::vector<ConsoleLine> InteractiveRun::takeConsole()
+{
+    Impl &d = *m_impl;
+    d.pump();
+    std::vector<ConsoleLine> out;
+    out.swap(d.console);
+    return out;
+}
+
+} // namespace ks::sim

@@ -1,0 +1,136 @@
+// shm_layout.h - the shared-memory region between a caller and ks-sim-worker (POD, one version).
+//
+// Layout: ShmHeader | TraceRow[rowCapacity] | ShmConsoleLine[consoleCapacity].
+// The caller creates and fills the spec, the worker writes everything else. Rows and console
+// lines are single-producer/single-consumer rings: the producer writes the slot, then publishes
+// with a release store of the *Written counter; the consumer reads after an acquire load and
+// publishes its *Read counter. The region outlives the worker, so a crash keeps what was written.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+
+#include "ks/sim/trace.h"
+
+namespace ks::sim::isolation {
+
+constexpr uint32_t kShmMagic = 0x4b53574bu;  // "KSWK"
+constexpr uint32_t kShmVersion = 1;
+constexpr size_t kMaxPresses = 64;
+constexpr size_t kConsoleLineBytes = 200;
+constexpr size_t kPathBytes = 4096;
+constexpr int kShmFd = 3;   ///< fd number of the region in the worker
+constexpr int kCmdFd = 4;   ///< fd number of the command pipe (interactive mode)
+
+/** ShmHeader::inController while the module is loaded (its constructors are student code too). */
+constexpr uint32_t kLoadingController = 2;
+
+enum class WorkerMode : uint32_t { Batch = 0, Interactive = 1 };
+
+/** Worker progress; Finished is stored just before the worker's own normal exit. */
+enum class WorkerStatus : uint32_t { Starting = 0, Running = 1, Finished = 2, Error = 3 };
+
+/** Why a finished worker stopped. */
+enum class EndReason : uint32_t { None = 0, Duration = 1, LoopFault = 2, Quit = 3 };
+
+struct ShmPress {
+    int32_t button;
+    double at_s;
+    double hold_s;
+};
+
+/** What to simulate; written by the caller before the worker starts. */
+struct ShmSpec {
+    char modulePath[kPathBytes];
+    char worldPath[kPathBytes];
+    uint32_t mode;                 ///< WorkerMode
+    int32_t profile;               ///< KsProfile
+    uint64_t seed;
+    double physicsStep_s;
+    uint32_t noise;
+    uint32_t useWorldPresses;
+    uint32_t pressCount;
+    ShmPress presses[kMaxPresses];
+    double duration_s;             ///< 0 = unlimited (interactive)
+    double watchdog_s;
+    int32_t maxConsoleLinesPerSecond;
+};
+
+struct ShmConsoleLine {
+    double t_s;
+    uint32_t length;
+    char text[kConsoleLineBytes];
+};
+
+/** Interactive commands, one fixed-size message each on the command pipe. */
+enum class CommandKind : uint32_t { Advance = 1, Button = 2, Quit = 3 };
+struct Command {
+    uint32_t kind;
+    uint32_t ticks;     ///< Advance
+    int32_t button;     ///< Button
+    int32_t down;
+};
+
+struct ShmHeader {
+    uint32_t magic;
+    uint32_t version;
+    uint64_t totalBytes;
+    ShmSpec spec;
+    uint64_t rowCapacity;
+    uint64_t rowOffset;
+    uint64_t consoleCapacity;
+    uint64_t consoleOffset;
+
+    // --- worker -> caller ---
+    std::atomic<uint32_t> status;        ///< WorkerStatus
+    std::atomic<uint32_t> endReason;     ///< EndReason
+    std::atomic<uint64_t> rowsWritten;
+    std::atomic<uint64_t> consoleWritten;
+    std::atomic<uint64_t> droppedConsole;
+    std::atomic<uint32_t> inController;  ///< 1 while KobukiNavigationStatechart runs, kLoadingController while loading
+    std::atomic<uint64_t> calls;         ///< controller calls started
+    std::atomic<uint32_t> watchdogFired;
+    double watchdogCpu_s;                ///< CPU time of the call when the watchdog fired
+    double period_s;                     ///< control period (for the caller's messages)
+    /** Inputs of the current (or last) controller call: the last sensor packet at a crash. */
+    TraceRow call;
+    uint32_t loopFaults;                 ///< KS_FAULT_* of the ending tick (EndReason::LoopFault)
+    int32_t faultSignal;                 ///< set by the worker's fault handler
+    uint32_t stackOverflow;              ///< the fault address was at or below the stack's end
+    uint64_t faultAddress;
+    uint32_t partialLength;              ///< console text after the last newline
+    char partialLine[kConsoleLineBytes];
+    char error[1024];                    ///< worker error (module or world failed to load)
+
+    // --- caller -> worker ---
+    std::atomic<uint64_t> rowsRead;
+    std::atomic<uint64_t> consoleRead;
+};
+
+static_assert(std::atomic<uint64_t>::is_always_lock_free, "shared-memory counters need lock-free atomics");
+
+inline TraceRow *shmRows(ShmHeader *h)
+{
+    return reinterpret_cast<TraceRow *>(reinterpret_cast<char *>(h) + h->rowOffset);
+}
+
+inline ShmConsoleLine *shmConsole(ShmHeader *h)
+{
+    return reinterpret_cast<ShmConsoleLine *>(reinterpret_cast<char *>(h) + h->consoleOffset);
+}
+
+/** Bytes needed for a region with these capacities (page-rounded). */
+inline size_t shmBytes(uint64_t rowCapacity, uint64_t consoleCapacity, size_t *rowOffset,
+                       size_t *consoleOffset)
+{
+    auto align = [](size_t v, size_t a) { return (v + a - 1) / a * a; };
+    size_t rows = align(sizeof(ShmHeader), 64);
+    size_t console = align(rows + rowCapacity * sizeof(TraceRow), 64);
+    size_t total = align(console + consoleCapacity * sizeof(ShmConsoleLine), 4096);
+    *rowOffset = rows;
+    *consoleOffset = console;
+    return total;
+}
+
+} // namespace ks::sim::isolation

@@ -1,0 +1,384 @@
+// ks-sim-worker: loads one student controller and simulates it, writing rows and console to shared memory.
+//
+// The caller (runIsolated / InteractiveRun) creates the region, fills its spec and starts this
+// program with the region at fd 3 (and a command socket at fd 4 in interactive mode). Everything
+// the caller needs after a crash lives in the region: rows so far, console lines, the inputs of
+// the controller call in progress, the fault signal. See sim/src/isolation/shm_layout.h.
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <pthread.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include "shm_layout.h"
+#include "worker_driver.h"
+
+using namespace ks::sim;
+using namespace ks::sim::isolation;
+
+namespace {
+
+ShmHeader *g_hdr = nullptr;
+KsControllerFn g_student = nullptr;
+uint32_t g_tick = 0;
+double g_time_s = 0.0;
+
+// ---- console: stdout/stderr become streams into the region's console ring ----
+
+int64_t g_rateSecond = -1;
+int g_rateCount = 0;
+
+void commitLine(const char *text, size_t len)
+{
+    ShmHeader *h = g_hdr;
+    const int64_t second = int64_t(std::floor(g_time_s));
+    if (second != g_rateSecond) {
+        g_rateSecond = second;
+        g_rateCount = 0;
+    }
+    const uint64_t w = h->consoleWritten.load(std::memory_order_relaxed);
+    const uint64_t r = h->consoleRead.load(std::memory_order_acquire);
+    if ((h->spec.maxConsoleLinesPerSecond > 0 && g_rateCount >= h->spec.maxConsoleLinesPerSecond) ||
+        w - r >= h->consoleCapacity) {
+        h->droppedConsole.fetch_add(1, std::memory_order_relaxed);
+        return;
+    }
+    ++g_rateCount;
+    ShmConsoleLine &slot = shmConsole(h)[w % h->consoleCapacity];
+    slot.t_s = g_time_s;
+    slot.length = uint32_t(std::min(len, kConsoleLineBytes));
+    std::memcpy(slot.text, text, slot.length);
+    h->consoleWritten.store(w + 1, std::memory_order_release);
+}
+
+ssize_t consoleWrite(void *, const char *buf, size_t size)
+{
+    ShmHeader *h = g_hdr;
+    for (size_t i = 0; i < size; ++i) {
+        const char c = buf[i];
+        if (c == '\n') {
+            commitLine(h->partialLine, h->partialLength);
+            h->partialLength = 0;
+        } else if (c != '\r' && h->partialLength < kConsoleLineBytes) {
+            h->partialLine[h->partialLength++] = c;
+        }
+    }
+    return ssize_t(size);
+}
+
+void captureConsole()
+{
+    cookie_io_functions_t io{};
+    io.write = consoleWrite;
+    FILE *out = fopencookie(nullptr, "w", io);
+    FILE *err = fopencookie(nullptr, "w", io);
+    // Unbuffered streams: each printf reaches consoleWrite at once, which assembles lines in the
+    // region itself, so text printed just before a crash is kept (and still no system call).
+    if (out) {
+        setvbuf(out, nullptr, _IONBF, 0);
+        stdout = out;
+    }
+    if (err) {
+        setvbuf(err, nullptr, _IONBF, 0);
+        stderr = err;
+    }
+    // Raw write(1/2, ...) from student code goes nowhere; KS_WORKER_DEBUG keeps fd 2 for diagnosis.
+    int devnull = open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (devnull >= 0) {
+        dup2(devnull, 1);
+        if (!std::getenv("KS_WORKER_DEBUG"))
+            dup2(devnull, 2);
+        close(devnull);
+    }
+}
+
+// ---- faults ----
+
+uintptr_t g_stackLow = 0;
+alignas(16) char g_altStack[1 << 16];
+
+void onFault(int sig, siginfo_t *si, void *)
+{
+    ShmHeader *h = g_hdr;
+    h->faultSignal = sig;
+    const auto addr = uintptr_t(si ? si->si_addr : nullptr);
+    h->faultAddress = addr;
+    // A fault at or below the stack's lowest mapped page (up to 1 GiB below) is a stack overflow,
+    // also when one huge local array jumped past the guard gap.
+    if (sig == SIGSEGV && g_stackLow && addr < g_stackLow + 65536 && addr + (1ull << 30) > g_stackLow)
+        h->stackOverflow = 1;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    raise(sig);   // SA_RESETHAND | SA_NODEFER: the default action ends the process
+}
+
+void installFaultHandlers()
+{
+    stack_t ss{};
+    ss.ss_sp = g_altStack;
+    ss.ss_size = sizeof g_altStack;
+    sigaltstack(&ss, nullptr);
+    struct sigaction sa{};
+    sa.sa_sigaction = onFault;
+    sa.sa_flags = SA_SIGINFO | SA_ONSTACK | SA_RESETHAND | SA_NODEFER;
+    sigemptyset(&sa.sa_mask);
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS})
+        sigaction(sig, &sa, nullptr);
+
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+        void *addr = nullptr;
+        size_t size = 0;
+        if (pthread_attr_getstack(&attr, &addr, &size) == 0)
+            g_stackLow = uintptr_t(addr);
+        pthread_attr_destroy(&attr);
+    }
+    rlimit noCore{0, 0};
+    setrlimit(RLIMIT_CORE, &noCore);
+}
+
+// ---- watchdog: CPU-time samples; fires when one controller call used watchdog_s of CPU ----
+//
+// ITIMER_PROF delivers SIGPROF every `interval` of process CPU time. The handler counts the
+// samples that fall into the same controller call; (samples - 1) * interval is a lower bound of
+// the CPU time that call used, so the watchdog never fires early and fires within about one
+// scheduler tick after the limit. It costs no system call per controller call.
+// A call whose stack is still growing fast is recursing towards a stack overflow (8 MB of fresh
+// stack pages take ~30 ms of CPU here): the watchdog waits for that SIGSEGV, up to 20x the limit.
+
+uint64_t g_wdCall = 0;
+uint32_t g_wdSamples = 0;
+uint32_t g_wdNeeded = 0;
+double g_wdInterval_s = 0.0;
+uintptr_t g_wdLastSp = 0;
+constexpr uintptr_t kRecursionGrowth = 64 * 1024;   ///< stack growth per sample that means recursion
+constexpr uint32_t kRecursionGrace = 20;            ///< times the limit a recursing call may run
+
+void onProfile(int)
+{
+    ShmHeader *h = g_hdr;
+    volatile char here = 0;   // the handler runs on the interrupted stack: this is its depth
+    const auto sp = uintptr_t(&here);
+    if (!h->inController.load(std::memory_order_relaxed)) {
+        g_wdSamples = 0;
+        return;
+    }
+    const uint64_t call = h->calls.load(std::memory_order_relaxed);
+    if (call != g_wdCall) {
+        g_wdCall = call;
+        g_wdSamples = 1;
+        g_wdLastSp = sp;
+        return;
+    }
+    ++g_wdSamples;
+    const bool recursing = g_wdLastSp > sp && g_wdLastSp - sp > kRecursionGrowth;
+    g_wdLastSp = sp;
+    const uint32_t needed = recursing ? g_wdNeeded * kRecursionGrace : g_wdNeeded;
+    if (g_wdSamples - 1 >= needed) {
+        h->watchdogCpu_s = (g_wdSamples - 1) * g_wdInterval_s;
+        h->watchdogFired.store(1, std::memory_order_relaxed);
+        std::atomic_signal_fence(std::memory_order_seq_cst);
+        signal(SIGXCPU, SIG_DFL);
+        raise(SIGXCPU);
+        _exit(125);
+    }
+}
+
+void startWatchdog(double limit_s)
+{
+    if (limit_s <= 0)
+        return;
+    g_wdNeeded = 5;
+    g_wdInterval_s = limit_s / g_wdNeeded;
+    struct sigaction sa{};
+    sa.sa_handler = onProfile;
+    sa.sa_flags = SA_RESTART;   // not SA_ONSTACK: the handler measures the interrupted stack
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGPROF, &sa, nullptr);
+    itimerval it{};
+    it.it_interval.tv_sec = time_t(g_wdInterval_s);
+    it.it_interval.tv_usec = suseconds_t(std::fmod(g_wdInterval_s, 1.0) * 1e6);
+    if (it.it_interval.tv_sec == 0 && it.it_interval.tv_usec == 0)
+        it.it_interval.tv_usec = 100;
+    it.it_value = it.it_interval;
+    setitimer(ITIMER_PROF, &it, nullptr);
+}
+
+// ---- the controller call, seen from the worker ----
+
+void trampoline(const int16_t maxWheelSpeed, const int32_t netDistance, const int32_t netAngle,
+                const KobukiSensors_t sensors, const accelerometer_t accelAxes,
+                int16_t *const pRightWheelSpeed, int16_t *const pLeftWheelSpeed,
+                const bool isSimulator)
+{
+    ShmHeader *h = g_hdr;
+    TraceRow &c = h->call;
+    c.tick = g_tick;
+    c.t_s = g_time_s;
+    c.sensors = sensors;
+    c.netDistance = netDistance;
+    c.netAngle = netAngle;
+    c.accel = accelAxes;
+    h->calls.store(h->calls.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+    h->inController.store(1, std::memory_order_relaxed);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    g_student(maxWheelSpeed, netDistance, netAngle, sensors, accelAxes, pRightWheelSpeed,
+              pLeftWheelSpeed, isSimulator);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    h->inController.store(0, std::memory_order_relaxed);
+}
+
+[[noreturn]] void finish(EndReason reason)
+{
+    fflush(stdout);
+    fflush(stderr);
+    g_hdr->endReason.store(uint32_t(reason), std::memory_order_relaxed);
+    g_hdr->status.store(uint32_t(WorkerStatus::Finished), std::memory_order_release);
+    _exit(0);
+}
+
+[[noreturn]] void fail(const std::string &message)
+{
+    std::snprintf(g_hdr->error, sizeof g_hdr->error, "%s", message.c_str());
+    g_hdr->status.store(uint32_t(WorkerStatus::Error), std::memory_order_release);
+    _exit(2);
+}
+
+/** Appends a row, waiting while the ring is full (interactive callers drain it). */
+void publishRow(const TraceRow &row)
+{
+    ShmHeader *h = g_hdr;
+    const uint64_t w = h->rowsWritten.load(std::memory_order_relaxed);
+    while (w - h->rowsRead.load(std::memory_order_acquire) >= h->rowCapacity)
+        usleep(500);
+    shmRows(h)[w % h->rowCapacity] = row;
+    h->rowsWritten.store(w + 1, std::memory_order_release);
+}
+
+/** One tick; false when the run must end (a fatal loop fault). */
+bool step(WorkerDriver &driver)
+{
+    g_tick = driver.tickCount();
+    g_time_s = driver.nextCallTime_s();
+    const TraceRow &row = driver.tick();
+    publishRow(row);
+    if (row.events & kEventFault) {
+        g_hdr->loopFaults = row.faults;
+        return false;
+    }
+    return true;
+}
+
+[[noreturn]] void runBatch(WorkerDriver &driver)
+{
+    const double end = g_hdr->spec.duration_s - 1e-9;
+    while (driver.nextCallTime_s() < end) {
+        if (!step(driver))
+            finish(EndReason::LoopFault);
+    }
+    finish(EndReason::Duration);
+}
+
+[[noreturn]] void runInteractive(WorkerDriver &driver)
+{
+    const double duration = g_hdr->spec.duration_s;
+    for (;;) {
+        Command cmd{};
+        size_t got = 0;
+        while (got < sizeof cmd) {
+            ssize_t n = read(kCmdFd, reinterpret_cast<char *>(&cmd) + got, sizeof cmd - got);
+            if (n == 0)
+                finish(EndReason::Quit);   // the caller went away
+            if (n < 0) {
+                if (errno == EINTR)
+                    continue;
+                finish(EndReason::Quit);
+            }
+            got += size_t(n);
+        }
+        switch (CommandKind(cmd.kind)) {
+        case CommandKind::Advance:
+            for (uint32_t i = 0; i < cmd.ticks; ++i) {
+                if (duration > 0 && driver.nextCallTime_s() >= duration - 1e-9)
+                    finish(EndReason::Duration);
+                if (!step(driver))
+                    finish(EndReason::LoopFault);
+            }
+            break;
+        case CommandKind::Button:
+            driver.setButton(cmd.button, cmd.down != 0);
+            break;
+        case CommandKind::Quit:
+            finish(EndReason::Quit);
+        }
+    }
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    long parent = -1;
+    for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--parent") == 0)
+            parent = std::strtol(argv[i + 1], nullptr, 10);
+    }
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (parent > 0 && getppid() != parent)
+        return 2;   // the caller died before we set the death signal
+
+    struct stat st{};
+    if (fstat(kShmFd, &st) != 0 || size_t(st.st_size) < sizeof(ShmHeader)) {
+        std::fprintf(stderr, "ks-sim-worker: no shared memory at fd %d; this program is started by "
+                             "kobuki-studio, not by hand\n", kShmFd);
+        return 2;
+    }
+    void *mem = mmap(nullptr, size_t(st.st_size), PROT_READ | PROT_WRITE, MAP_SHARED, kShmFd, 0);
+    if (mem == MAP_FAILED)
+        return 2;
+    g_hdr = static_cast<ShmHeader *>(mem);
+    if (g_hdr->magic != kShmMagic || g_hdr->version != kShmVersion) {
+        std::fprintf(stderr, "ks-sim-worker: shared memory version mismatch\n");
+        return 2;
+    }
+    g_hdr->status.store(uint32_t(WorkerStatus::Running), std::memory_order_release);
+
+    captureConsole();
+    installFaultHandlers();
+
+    // Loading runs student code too (constructors): a fault now is the controller's, at t = 0.
+    g_hdr->inController.store(kLoadingController, std::memory_order_relaxed);
+    void *module = dlopen(g_hdr->spec.modulePath, RTLD_NOW | RTLD_LOCAL);
+    g_hdr->inController.store(0, std::memory_order_relaxed);
+    if (!module)
+        fail(std::string("cannot load the controller: ") + dlerror());
+    g_student = reinterpret_cast<KsControllerFn>(dlsym(module, "KobukiNavigationStatechart"));
+    if (!g_student)
+        fail("the controller module has no function KobukiNavigationStatechart");
+
+    std::string error;
+    std::unique_ptr<WorkerDriver> driver = makeDriver(g_hdr->spec, trampoline, &error);
+    if (!driver)
+        fail(error);
+    g_hdr->period_s = driver->period_s();
+    g_time_s = driver->nextCallTime_s();
+
+    startWatchdog(g_hdr->spec.watchdog_s);
+    if (WorkerMode(g_hdr->spec.mode) == WorkerMode::Interactive)
+        runInteractive(*driver);
+    runBatch(*driver);
+}

@@ -1,0 +1,23 @@
+# tests/sim/isolation: student code compiled and run in ks-sim-worker; the headless 'kobuki-studio run'.
+ks_add_gtest(test_sim_isolation SOURCES test_isolation.cpp LIBS ks::sim)
+add_dependencies(test_sim_isolation ks-sim-worker)
+
+# Scenario tests: the real binary, its exit code and its output.
+set(ks_faults ${PROJECT_SOURCE_DIR}/tests/fixtures/controllers/faults)
+function(ks_cli_scenario name code regex)
+  add_test(NAME isolation.cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:kobuki-studio> -DEXPECT_CODE=${code}
+                   "-DEXPECT_REGEX=${regex}" "-DARGS=${ARGN}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  set_tests_properties(isolation.cli.${name} PROPERTIES
+    ENVIRONMENT "KS_RESOURCES_DIR=${PROJECT_SOURCE_DIR}/resources")
+endfunction()
+ks_cli_scenario(template 0 "completed.*final pose"
+  run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --duration 20)
+ks_cli_scenario(crash 3 "abnormal termination at t = [0-9.]+ s \\(SIGSEGV: segmentation fault\\)"
+  run ${ks_faults}/crash.c --duration 10)
+ks_cli_scenario(compile_error 2 "broken.c:[0-9]+:[0-9]+: error"
+  run ${CMAKE_CURRENT_SOURCE_DIR}/broken/broken.c)
+ks_cli_scenario(bad_world 2 "no-such-world"
+  run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --world no-such-world)
+ks_cli_scenario(demo 0 "real-time factor" --headless)
