@@ -1,14 +1,310 @@
-// cli_run.cpp - 'kobuki-studio run' (placeholder until its issue lands).
+// cli_run.cpp - 'kobuki-studio run': compile a controller, simulate it isolated, print a summary.
 #include "cli.h"
+#include "cli_args.h"
 
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
+
+#include "ks/sim/isolated_run.h"
+#include "ks/sim/world.h"
+
+namespace fs = std::filesystem;
+using namespace ks::sim;
 
 namespace ks::app {
+namespace {
 
-int cmdRun(const Args &)
+constexpr double kPi = 3.14159265358979323846;
+
+struct Summary {
+    double distance_m = 0.0;
+    int bumps = 0, cliffs = 0, drops = 0;
+};
+
+/** Counts events as rising edges (one bump = one contact, however many ticks it lasts). */
+Summary summarize(const std::vector<TraceRow> &rows)
 {
-    std::cerr << "kobuki-studio run: not yet available in this build (issue 3)\n";
-    return kExitUsage;
+    Summary s;
+    uint32_t prev = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const TraceRow &r = rows[i];
+        if (i > 0)
+            s.distance_m += std::hypot(r.pose.x_m - rows[i - 1].pose.x_m, r.pose.y_m - rows[i - 1].pose.y_m);
+        auto rise = [&](uint32_t bit) { return (r.events & bit) && !(prev & bit); };
+        s.bumps += rise(kEventBump);
+        s.cliffs += rise(kEventCliff);
+        s.drops += rise(kEventWheelDrop);
+        prev = r.events;
+    }
+    return s;
+}
+
+std::string jsonString(const std::string &s)
+{
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        default:
+            if (c < 0x20) {
+                char buf[8];
+                std::snprintf(buf, sizeof buf, "\\u%04x", c);
+                out += buf;
+            } else {
+                out += char(c);
+            }
+        }
+    }
+    return out + "\"";
+}
+
+std::string num(double v, int decimals)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, std::isfinite(v) ? v : 0.0);
+    return buf;
+}
+
+const char *endName(RunEnd e)
+{
+    switch (e) {
+    case RunEnd::Completed: return "completed";
+    case RunEnd::AbnormalTermination: return "abnormal termination";
+    case RunEnd::StoppedAtBreak: return "stopped at break";
+    case RunEnd::WorkerError: return "error";
+    }
+    return "error";
+}
+
+/** "B0@1.5" -> press of B0 at 1.5 s; false with a message on anything else. */
+bool parsePress(const std::string &text, PressDef *press, std::string *error)
+{
+    const auto at = text.find('@');
+    if (text.size() < 4 || (text[0] != 'B' && text[0] != 'b') || at != 2 || text[1] < '0' || text[1] > '2') {
+        *error = "--press '" + text + "': expected B0@SECONDS, B1@SECONDS or B2@SECONDS (e.g. B0@1.0)";
+        return false;
+    }
+    char *end = nullptr;
+    const double t = std::strtod(text.c_str() + 3, &end);
+    if (end == text.c_str() + 3 || *end || !(t >= 0.0) || !std::isfinite(t)) {
+        *error = "--press '" + text + "': '" + text.substr(3) + "' is not a time in seconds >= 0";
+        return false;
+    }
+    *press = PressDef{text[1] - '0', t, 0.25};
+    return true;
+}
+
+/** A bundled world name or a file; empty with a message listing the bundled worlds otherwise. */
+std::string worldPath(const std::string &arg, std::string *error)
+{
+    std::error_code ec;
+    if (fs::is_regular_file(arg, ec))
+        return fs::absolute(arg, ec).string();
+    const fs::path bundled = fs::path(resourcesDir()) / "worlds" / (arg + ".json");
+    if (fs::is_regular_file(bundled, ec))
+        return bundled.string();
+    std::string names;
+    for (const auto &w : bundledWorlds())
+        names += (names.empty() ? "" : ", ") + w.name;
+    *error = "--world '" + arg + "': no such file and no bundled world of that name" +
+             (names.empty() ? std::string() : " (bundled: " + names + ")");
+    return {};
+}
+
+void printSensors(std::ostream &out, const TraceRow &r)
+{
+    const KobukiSensors_t &s = r.sensors;
+    out << "last sensor packet (tick " << r.tick << ", t = " << num(r.t_s, 2) << " s):\n"
+        << "  bumps L/C/R " << s.bumps_wheelDrops.bumpLeft << '/' << s.bumps_wheelDrops.bumpCenter
+        << '/' << s.bumps_wheelDrops.bumpRight << ", wheel drops L/R " << s.bumps_wheelDrops.wheeldropLeft
+        << '/' << s.bumps_wheelDrops.wheeldropRight << ", cliffs L/C/R " << s.cliffLeft << '/'
+        << s.cliffCenter << '/' << s.cliffRight << ", buttons B0/B1/B2 " << s.buttons.B0 << '/'
+        << s.buttons.B1 << '/' << s.buttons.B2 << "\n"
+        << "  encoders L/R " << s.LeftWheelEncoder << '/' << s.RightWheelEncoder << ", TimeStamp "
+        << s.TimeStamp << " ms, Angle " << s.Angle << " (0.01 deg), netDistance " << r.netDistance
+        << " mm, netAngle " << r.netAngle << " deg, accel (" << num(r.accel.x, 3) << ", "
+        << num(r.accel.y, 3) << ", " << num(r.accel.z, 3) << ") g\n";
+}
+
+} // namespace
+
+int cmdRun(const Args &args)
+{
+    ArgParser p("run");
+    p.description(
+        "Compiles CONTROLLER.c with the system C compiler (env KS_CC) and simulates it in a\n"
+        "separate worker process, so a crash, exit() or endless loop in the controller ends only\n"
+        "the run. Prints simulated time, wall time, real-time factor, final pose, distance,\n"
+        "bump/cliff/wheel-drop counts, how the run ended and what the controller printed.\n"
+        "\n"
+        "Presses: without --press, the robot profile presses B0 (Play) at 1.0 s for 0.25 s\n"
+        "(unless the world scripts its own presses); the cybersim profile presses it by itself,\n"
+        "as CyberSim did. Any --press replaces these defaults.\n"
+        "\n"
+        "Exit codes: 0 completed, 3 abnormal termination of the controller, 2 bad input or usage\n"
+        "(compile errors are printed as file:line:column: error: ...).");
+    p.positional("CONTROLLER.c", "the controller source (its folder's other .c files are compiled too)", 0, 1);
+    p.value("--world", "NAME|FILE", "bundled world name or world JSON file (default: empty)");
+    p.value("--duration", "S", "simulated seconds (default: 60)");
+    p.value("--press", "B0@S", "press button B0..B2 at S seconds, held 0.25 s", true);
+    p.value("--profile", "robot|cybersim", "caller behaviour: the myRIO loop or CyberSim (default: robot)");
+    p.value("--seed", "N", "noise seed (default: 1)");
+    p.value("--trace", "FILE.csv", "write one row per control tick to FILE.csv");
+    p.value("--watchdog-ms", "MS", "CPU time one controller call may take (default: 10)");
+    p.flag("--json", "print one JSON object instead of the text summary");
+    p.flag("--demo", "run the bundled template on the empty world for 30 s, B0 pressed at 1 s");
+    if (!p.parse(args)) {
+        std::cerr << "kobuki-studio run: " << p.error() << '\n';
+        return kExitUsage;
+    }
+    if (p.helpRequested()) {
+        std::cout << p.help();
+        return kExitOk;
+    }
+    const bool demo = p.has("--demo");
+    const bool json = p.has("--json");
+    std::string controller;
+    if (demo)
+        controller = (fs::path(resourcesDir()) / "controllers" / "template.c").string();
+    else if (!p.positionals().empty())
+        controller = p.positionals()[0];
+    else {
+        std::cerr << "kobuki-studio run: missing CONTROLLER.c (see 'kobuki-studio run --help')\n";
+        return kExitUsage;
+    }
+
+    RunSpec spec;
+    spec.duration_s = demo ? 30.0 : 60.0;
+    long long seed = 1;
+    double watchdogMs = 10.0;
+    if (!p.getDouble("--duration", spec.duration_s) || !p.getInt("--seed", seed) ||
+        !p.getDouble("--watchdog-ms", watchdogMs)) {
+        std::cerr << "kobuki-studio run: " << p.error() << '\n';
+        return kExitUsage;
+    }
+    if (!(spec.duration_s > 0.0) || spec.duration_s > 24 * 3600.0) {
+        std::cerr << "kobuki-studio run: --duration must be between 0 and 86400 seconds\n";
+        return kExitUsage;
+    }
+    if (seed < 0) {
+        std::cerr << "kobuki-studio run: --seed must be a whole number >= 0\n";
+        return kExitUsage;
+    }
+    if (!(watchdogMs > 0.0)) {
+        std::cerr << "kobuki-studio run: --watchdog-ms must be > 0\n";
+        return kExitUsage;
+    }
+    spec.watchdog_s = watchdogMs / 1000.0;
+    spec.config.seed = uint64_t(seed);
+    const std::string profile = p.get("--profile").value_or("robot");
+    if (profile == "robot") {
+        spec.config.profile = KS_PROFILE_ROBOT;
+    } else if (profile == "cybersim") {
+        spec.config.profile = KS_PROFILE_CYBERSIM;
+    } else {
+        std::cerr << "kobuki-studio run: --profile '" << profile << "': expected robot or cybersim\n";
+        return kExitUsage;
+    }
+    for (const auto &text : p.all("--press")) {
+        PressDef press;
+        std::string error;
+        if (!parsePress(text, &press, &error)) {
+            std::cerr << "kobuki-studio run: " << error << '\n';
+            return kExitUsage;
+        }
+        spec.config.presses.push_back(press);
+    }
+    const std::string worldArg = p.get("--world").value_or("empty");
+    std::string error;
+    spec.worldPath = worldPath(worldArg, &error);
+    if (spec.worldPath.empty()) {
+        std::cerr << "kobuki-studio run: " << error << '\n';
+        return kExitUsage;
+    }
+    if (spec.config.presses.empty() && spec.config.profile == KS_PROFILE_ROBOT)
+        spec.config.presses.push_back(PressDef{0, 1.0, 0.25});
+
+    ControllerBuild build = buildController(controller);
+    for (const auto &d : build.diagnostics) {
+        if (!json || !build.ok)
+            std::cerr << d.format() << '\n';
+    }
+    if (!build.ok) {
+        std::cerr << "kobuki-studio run: " << controller << " did not compile\n";
+        discardBuild(build);
+        return kExitUsage;
+    }
+    RunOutcome o = runIsolated(build, spec);
+    discardBuild(build);
+    if (o.end == RunEnd::WorkerError) {
+        std::cerr << "kobuki-studio run: " << o.message << '\n';
+        return kExitUsage;
+    }
+    if (auto trace = p.get("--trace")) {
+        if (!writeTraceCsv(*trace, o.rows, &error)) {
+            std::cerr << "kobuki-studio run: --trace '" << *trace << "': " << error << '\n';
+            return kExitUsage;
+        }
+    }
+
+    const Summary s = summarize(o.rows);
+    const double simulated = o.endTime_s;
+    const double rtf = o.wall_s > 0 ? simulated / o.wall_s : 0.0;
+    const Pose pose = o.rows.empty() ? Pose{} : o.rows.back().pose;
+    const int code = o.end == RunEnd::Completed ? kExitOk : kExitAbnormal;
+    if (json) {
+        std::ostringstream j;
+        j << "{\"controller\": " << jsonString(controller) << ", \"world\": " << jsonString(worldArg)
+          << ", \"profile\": " << jsonString(profile) << ", \"seed\": " << seed
+          << ", \"end\": " << jsonString(endName(o.end)) << ", \"message\": " << jsonString(o.message)
+          << ", \"simulated_s\": " << num(simulated, 3) << ", \"wall_s\": " << num(o.wall_s, 6)
+          << ", \"compile_s\": " << num(build.compileTime_s, 3)
+          << ", \"realtime_factor\": " << num(rtf, 1) << ", \"ticks\": " << o.rows.size()
+          << ", \"final_pose\": {\"x_m\": " << num(pose.x_m, 4) << ", \"y_m\": " << num(pose.y_m, 4)
+          << ", \"yaw_deg\": " << num(pose.yaw_rad * 180.0 / kPi, 2) << "}"
+          << ", \"distance_m\": " << num(s.distance_m, 4) << ", \"bumps\": " << s.bumps
+          << ", \"cliffs\": " << s.cliffs << ", \"wheel_drops\": " << s.drops;
+        if (o.faultRow)
+            j << ", \"fault_tick\": " << o.faultRow->tick;
+        j << ", \"console\": [";
+        for (size_t i = 0; i < o.console.size(); ++i)
+            j << (i ? ", " : "") << "{\"t_s\": " << num(o.console[i].t_s, 3)
+              << ", \"text\": " << jsonString(o.console[i].text) << "}";
+        j << "], \"dropped_console_lines\": " << o.droppedConsoleLines << "}\n";
+        std::cout << j.str();
+        return code;
+    }
+
+    std::cout << "kobuki-studio run: " << controller << " on world '" << worldArg << "' (" << profile
+              << " profile, seed " << seed << ")\n";
+    if (!o.console.empty() || o.droppedConsoleLines) {
+        std::cout << "console:\n";
+        for (const auto &l : o.console)
+            std::cout << "  [" << num(l.t_s, 2) << " s] " << l.text << '\n';
+        if (o.droppedConsoleLines)
+            std::cout << "  (" << o.droppedConsoleLines << " more lines dropped: at most "
+                      << spec.maxConsoleLinesPerSecond << " lines per simulated second are kept)\n";
+    }
+    std::cout << "  simulated time    " << num(simulated, 2) << " s (" << o.rows.size() << " ticks)\n"
+              << "  wall time         " << num(o.wall_s, 3) << " s (+ compile " << num(build.compileTime_s, 3)
+              << " s)\n"
+              << "  real-time factor  " << num(rtf, 0) << "x\n"
+              << "  final pose        x = " << num(pose.x_m, 3) << " m, y = " << num(pose.y_m, 3)
+              << " m, yaw = " << num(pose.yaw_rad * 180.0 / kPi, 1) << " deg\n"
+              << "  distance          " << num(s.distance_m, 3) << " m\n"
+              << "  bumps " << s.bumps << ", cliffs " << s.cliffs << ", wheel drops " << s.drops << '\n'
+              << "  ended             " << o.message << '\n';
+    if (o.faultRow)
+        printSensors(std::cout, *o.faultRow);
+    else if (o.end == RunEnd::AbnormalTermination && !o.rows.empty())
+        printSensors(std::cout, o.rows.back());
+    return code;
 }
 
 } // namespace ks::app

@@ -233,8 +233,6 @@ TEST(Isolation, MyRioLibraryCallsLinkAgainstTheStubs)
         "kobukiNavigationStatechart.c",
         "#include \"kobukiNavigationStatechart.h\"\n"
         "#include \"MyRio.h\"\n"
-        "#include \"DIO.h\"\n"
-        "extern NiFpga_Session myrio_session;\n"
         "void KobukiNavigationStatechart(const int16_t maxWheelSpeed, const int32_t netDistance,\n"
         "  const int32_t netAngle, const KobukiSensors_t sensors, const accelerometer_t accelAxes,\n"
         "  int16_t *const pRightWheelSpeed, int16_t *const pLeftWheelSpeed, const bool isSimulator) {\n"
