@@ -100,23 +100,6 @@ bool parsePress(const std::string &text, PressDef *press, std::string *error)
     return true;
 }
 
-/** A bundled world name or a file; empty with a message listing the bundled worlds otherwise. */
-std::string worldPath(const std::string &arg, std::string *error)
-{
-    std::error_code ec;
-    if (fs::is_regular_file(arg, ec))
-        return fs::absolute(arg, ec).string();
-    const fs::path bundled = fs::path(resourcesDir()) / "worlds" / (arg + ".json");
-    if (fs::is_regular_file(bundled, ec))
-        return bundled.string();
-    std::string names;
-    for (const auto &w : bundledWorlds())
-        names += (names.empty() ? "" : ", ") + w.name;
-    *error = "--world '" + arg + "': no such file and no bundled world of that name" +
-             (names.empty() ? std::string() : " (bundled: " + names + ")");
-    return {};
-}
-
 void printSensors(std::ostream &out, const TraceRow &r)
 {
     const KobukiSensors_t &s = r.sensors;
@@ -221,14 +204,20 @@ int cmdRun(const Args &args)
         spec.config.presses.push_back(press);
     }
     const std::string worldArg = p.get("--world").value_or("empty");
-    std::string error;
-    spec.worldPath = worldPath(worldArg, &error);
-    if (spec.worldPath.empty()) {
-        std::cerr << "kobuki-studio run: " << error << '\n';
+    Diagnostics worldDiagnostics;
+    const std::optional<WorldDef> world = resolveWorld(worldArg, worldDiagnostics);
+    if (!world) {
+        for (const auto &d : worldDiagnostics)
+            std::cerr << (d.file.empty() ? "--world '" + worldArg + "': " + d.message +
+                                               (d.hint.empty() ? "" : " (" + d.hint + ")")
+                                         : d.format())
+                      << '\n';
         return kExitUsage;
     }
-    if (spec.config.presses.empty() && spec.config.profile == KS_PROFILE_ROBOT)
+    spec.worldPath = fs::absolute(world->sourcePath).string();
+    if (spec.config.presses.empty() && spec.config.profile == KS_PROFILE_ROBOT && world->presses.empty())
         spec.config.presses.push_back(PressDef{0, 1.0, 0.25});
+    std::string error;
 
     ControllerBuild build = buildController(controller);
     for (const auto &d : build.diagnostics) {

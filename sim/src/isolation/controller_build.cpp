@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "ks/sim/world.h"
+#include "ks/student_flags.h"   // the one student compile rule, shared with deploy (nav/CMakeLists.txt)
 
 namespace fs = std::filesystem;
 
@@ -500,12 +501,16 @@ ControllerBuild buildController(const std::string &source, const BuildOptions &o
     }
     b.modulePath = (dir / "controller.so").string();
     fs::remove(b.modulePath, ec);
-    std::vector<std::string> argv = {compiler, "-std=gnu11", "-O1", "-g", "-fPIC", "-shared",
-                                     "-fno-diagnostics-color", "-fvisibility=default",
-                                     "-include", "stdint.h", "-include", "stdbool.h",
-                                     "-include", "stdio.h",
-                                     "-I", copies.string(), "-I", aliases.string(),
-                                     "-I", studentDir.string(), "-I", navInclude.string()};
+    std::vector<std::string> argv = {compiler};
+    {
+        std::istringstream rule(KS_STUDENT_C_FLAGS);
+        for (std::string flag; rule >> flag;)
+            argv.push_back(flag);
+    }
+    // printf without <stdio.h> (course files do it) and a loadable, debuggable module.
+    argv.insert(argv.end(), {"-include", "stdio.h", "-O1", "-g", "-fPIC", "-shared",
+                             "-fno-diagnostics-color", "-I", copies.string(), "-I", aliases.string(),
+                             "-I", studentDir.string(), "-I", navInclude.string()});
     if (fs::is_directory(compat, ec)) {
         argv.push_back("-I");
         argv.push_back(compat.string());

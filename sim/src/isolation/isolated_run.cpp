@@ -12,7 +12,6 @@
 #include <unistd.h>
 
 extern "C" {
-#include "ks/kobuki.h"
 #include "ks/loop.h"
 }
 #include "shm_layout.h"
@@ -25,11 +24,6 @@ namespace iso = isolation;
 namespace {
 
 constexpr double kInteractiveCallLimit_s = 3.0;   ///< wall time one call may block in the GUI
-
-double periodOf(KsProfile profile)
-{
-    return (profile == KS_PROFILE_CYBERSIM ? KS_CYBERSIM_PERIOD_MS : KS_ROBOT_PERIOD_MS) / 1000.0;
-}
 
 std::string fixed2(double v)
 {
@@ -55,7 +49,7 @@ std::string describeSignal(int sig, bool stackOverflow)
 bool prepareRegion(iso::SharedRegion &region, const ControllerBuild &build, const RunSpec &spec,
                    iso::WorkerMode mode, std::string *error)
 {
-    const double period = periodOf(spec.config.profile);
+    const double period = controlPeriod(spec.config.profile);
     uint64_t rows = 0, console = 0;
     if (mode == iso::WorkerMode::Batch) {
         rows = uint64_t(std::ceil(std::max(spec.duration_s, 0.0) / period)) + 4;
@@ -188,6 +182,8 @@ void classify(iso::ShmHeader *h, const iso::ExitStatus &st, bool killedByGuard, 
             return;
         default:
             o->end = RunEnd::Completed;
+            if (lastRowTime_s >= 0)
+                o->endTime_s = lastRowTime_s + h->period_s;   // the end of the last tick
             o->message = "completed at t = " + fixed2(o->endTime_s) + " s";
             return;
         }

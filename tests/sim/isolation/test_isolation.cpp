@@ -351,8 +351,11 @@ TEST(Isolation, AnInteractiveRunTicksOnDemandTakesButtonsAndNeverBlocks)
                                 << (run.ended() ? run.outcome().message : std::string("running"));
     for (size_t i = 0; i < rows.size(); ++i)
         ASSERT_EQ(rows[i].tick, uint32_t(i)) << "rows must arrive in order";
-    EXPECT_FALSE(rows[9].sensors.buttons.B0);
-    EXPECT_TRUE(rows[10].sensors.buttons.B0) << "the press applies after the first 10 ticks";
+    // A button pressed after tick 9 shows in the next 20 ms packet, which the call of tick 11 reads.
+    for (size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(bool(rows[i].sensors.buttons.B0), i >= 11 && i <= 13)
+            << "B0 should be down in the packets of ticks 11..13 only (tick " << i << ")";
+    }
     EXPECT_EQ(rows[32].leftCmd_mm_s, 100) << "after press and release the template drives";
     EXPECT_EQ(run.pendingTicks(), 0u);
     EXPECT_FALSE(run.ended());
