@@ -437,6 +437,7 @@ ControllerBuild buildController(const std::string &source, const BuildOptions &o
         return p == src ? source : (studentDir / p.filename()).string();
     };
     std::vector<fs::path> studentFiles;
+    bool usesMyRio = false;   // compile the stubs only for files that use the myRIO library
     for (const auto &e : fs::directory_iterator(studentDir, ec)) {
         std::string ext = lower(e.path().extension().string());
         if (e.is_regular_file(ec) && (ext == ".c" || ext == ".h") && !fs::equivalent(e.path(), src, ec))
@@ -456,6 +457,10 @@ ControllerBuild buildController(const std::string &source, const BuildOptions &o
             const std::string code = codeOnly(text);
             if (scanDefinition(code, "KobukiNavigationStatechart").defined || definesMain(code))
                 continue;
+        }
+        if (!usesMyRio) {
+            const std::string code = codeOnly(text);
+            usesMyRio = code.find("NiFpga") != std::string::npos || code.find("MyRio") != std::string::npos;
         }
         const std::string shown = displayPath(f);
         std::string out = "#line 1 \"" + quoteForLine(shown) + "\"\n" + rewriteIncludes(text, &includeNames);
@@ -486,8 +491,10 @@ ControllerBuild buildController(const std::string &source, const BuildOptions &o
         pathMap.emplace_back(alias.string(), hit->path.string());
     }
 
-    // myRIO stubs (see HOOK above).
+    // myRIO stubs (see HOOK above); skipped when unused, which halves the compile time.
     for (const fs::path &d : {compat, compat / "src"}) {
+        if (!usesMyRio)
+            break;
         for (const auto &e : fs::directory_iterator(d, ec)) {
             if (lower(e.path().extension().string()) == ".c")
                 compileUnits.push_back(e.path());

@@ -11,6 +11,7 @@
 
 #include <dlfcn.h>
 #include <signal.h>
+#include <sys/resource.h>
 
 #include "ks/sim/debug_draw.h"
 #include "ks/sim/isolated_run.h"
@@ -28,6 +29,28 @@ double now_s()
 }
 
 const fs::path kSource = KS_BENCH_SOURCE_DIR;
+
+/** CPU seconds (user + system) used by this process's reaped children so far. */
+double childCpu_s()
+{
+    rusage ru{};
+    getrusage(RUSAGE_CHILDREN, &ru);
+    return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+           double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+}
+
+double processCpu_s()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
+
+/** A speed figure measured two ways: per wall second (this busy machine) and per CPU second (one core). */
+struct Factor {
+    double wall = 0.0;
+    double cpu = 0.0;
+};
 
 /** The richest bundled world: obstacle-course if present, else the one with most obstacles. */
 std::string benchWorld(std::string *name)
@@ -59,40 +82,44 @@ RunSpec runSpec(const std::string &world, double duration_s, double watchdog_s)
     return s;
 }
 
-/** Best of `n` isolated runs: simulated seconds per wall second. */
-double isolatedFactor(const ControllerBuild &b, const RunSpec &spec, int n, RunOutcome *last)
+/** Best of `n` isolated runs: simulated seconds per wall second and per worker CPU second. */
+Factor isolatedFactor(const ControllerBuild &b, const RunSpec &spec, int n, RunOutcome *last)
 {
-    double best = 0.0;
+    Factor best;
     for (int i = 0; i < n; ++i) {
+        const double cpu0 = childCpu_s();
         *last = runIsolated(b, spec);
+        const double cpu = childCpu_s() - cpu0;
         if (last->end != RunEnd::Completed) {
             std::printf("  run failed: %s\n", last->message.c_str());
-            return 0.0;
+            return best;
         }
-        best = std::max(best, last->endTime_s / last->wall_s);
+        best.wall = std::max(best.wall, last->endTime_s / last->wall_s);
+        best.cpu = std::max(best.cpu, last->endTime_s / cpu);
     }
     return best;
 }
 
 /** The same simulation in this process (no isolation), for the overhead figure. */
-double inProcessFactor(const ControllerBuild &b, const std::string &world, double duration_s, int n)
+Factor inProcessFactor(const ControllerBuild &b, const std::string &world, double duration_s, int n)
 {
+    Factor best;
     void *m = dlopen(b.modulePath.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!m)
-        return 0.0;
+        return best;
     auto fn = reinterpret_cast<KsControllerFn>(dlsym(m, "KobukiNavigationStatechart"));
     Diagnostics d;
     auto w = loadWorld(world, d);
-    double best = 0.0;
     for (int i = 0; i < n && fn && w; ++i) {
         SimConfig cfg;
         cfg.presses = {PressDef{0, 1.0, 0.25}};
         // Static state of the controller carries over between runs here; fine for a speed figure.
         Simulation sim(*w, cfg, fn);
-        const double t0 = now_s();
+        const double t0 = now_s(), c0 = processCpu_s();
         while (sim.time_s() < duration_s - 1e-9)
             sim.tick();
-        best = std::max(best, sim.time_s() / (now_s() - t0));
+        best.wall = std::max(best.wall, sim.time_s() / (now_s() - t0));
+        best.cpu = std::max(best.cpu, sim.time_s() / (processCpu_s() - c0));
     }
     return best;
 }
@@ -127,13 +154,16 @@ int main(int argc, char **argv)
 
     std::printf("== compile + start (template.c) ==\n");
     double compileBest = 1e9, compileSum = 0.0, startBest = 1e9, startSum = 0.0;
+    double compileCpu = 0.0, startCpu = 0.0;
     const int n = 8;
     ControllerBuild b;
     std::string emptyWorld = (fs::path(resourcesDir()) / "worlds/empty.json").string();
     for (int i = 0; i < n; ++i) {
         if (i > 0)
             discardBuild(b);
+        double c0 = childCpu_s();
         b = buildController(tpl.string());
+        compileCpu += childCpu_s() - c0;
         if (!b.ok) {
             std::printf("template does not compile: %s\n", b.compilerOutput.c_str());
             return 1;
@@ -141,16 +171,20 @@ int main(int argc, char **argv)
         compileBest = std::min(compileBest, b.compileTime_s);
         compileSum += b.compileTime_s;
         // One tick: worker start, module load, world load, first controller call, exit.
+        c0 = childCpu_s();
         RunOutcome o = runIsolated(b, runSpec(emptyWorld, 0.08, 0.010));
+        startCpu += childCpu_s() - c0;
         startBest = std::min(startBest, o.wall_s);
         startSum += o.wall_s;
     }
-    std::printf("  compile (cc -O1 -g, %d runs)     best %6.1f ms   mean %6.1f ms\n", n,
-                compileBest * 1e3, compileSum / n * 1e3);
-    std::printf("  worker start + 1 tick           best %6.1f ms   mean %6.1f ms\n", startBest * 1e3,
-                startSum / n * 1e3);
-    std::printf("  compile + start                 best %6.1f ms   mean %6.1f ms   (goal < 500 ms)\n",
-                (compileBest + startBest) * 1e3, (compileSum + startSum) / n * 1e3);
+    std::printf("  wall time on this machine (load average counts; CPU = children's user+sys)\n");
+    std::printf("  compile (cc -O1 -g, %d runs)     best %6.1f ms   mean %6.1f ms   CPU %6.1f ms\n", n,
+                compileBest * 1e3, compileSum / n * 1e3, compileCpu / n * 1e3);
+    std::printf("  worker start + 1 tick           best %6.1f ms   mean %6.1f ms   CPU %6.1f ms\n",
+                startBest * 1e3, startSum / n * 1e3, startCpu / n * 1e3);
+    std::printf("  compile + start                 best %6.1f ms   mean %6.1f ms   CPU %6.1f ms"
+                "   (goal < 500 ms)\n", (compileBest + startBest) * 1e3, (compileSum + startSum) / n * 1e3,
+                (compileCpu + startCpu) / n * 1e3);
     discardBuild(b);
 
     std::string worldName;
@@ -164,15 +198,19 @@ int main(int argc, char **argv)
             return 1;
         }
         RunOutcome o;
-        const double isolated = isolatedFactor(cb, runSpec(world, duration, 0.010), 3, &o);
-        const double noWatchdog = isolatedFactor(cb, runSpec(world, duration, 0.0), 3, &o);
-        const double inProcess = inProcessFactor(cb, world, duration, 3);
+        const Factor isolated = isolatedFactor(cb, runSpec(world, duration, 0.010), 3, &o);
+        const Factor noWatchdog = isolatedFactor(cb, runSpec(world, duration, 0.0), 3, &o);
+        const Factor inProcess = inProcessFactor(cb, world, duration, 3);
         const double ticks = double(o.rows.size());
-        std::printf("  %-14s isolated %8.0fx  (watchdog off %8.0fx, in-process %8.0fx)  "
-                    "%.1f us/tick isolated, %.1f us/tick in-process, %zu ticks, run wall %.3f s\n",
-                    c.filename().c_str(), isolated, noWatchdog, inProcess,
-                    isolated > 0 ? duration / isolated / ticks * 1e6 : 0.0,
-                    inProcess > 0 ? duration / inProcess / ticks * 1e6 : 0.0, o.rows.size(), o.wall_s);
+        auto us = [&](double f) { return f > 0 ? duration / f / ticks * 1e6 : 0.0; };
+        std::printf("  %s (%zu ticks, %zu bytes per row through shared memory)\n", c.filename().c_str(),
+                    o.rows.size(), sizeof(TraceRow));
+        std::printf("    isolated, watchdog on   %8.0fx per CPU s (%5.1f us/tick)   %8.0fx per wall s\n",
+                    isolated.cpu, us(isolated.cpu), isolated.wall);
+        std::printf("    isolated, watchdog off  %8.0fx per CPU s (%5.1f us/tick)   %8.0fx per wall s\n",
+                    noWatchdog.cpu, us(noWatchdog.cpu), noWatchdog.wall);
+        std::printf("    in-process (reference)  %8.0fx per CPU s (%5.1f us/tick)   %8.0fx per wall s\n",
+                    inProcess.cpu, us(inProcess.cpu), inProcess.wall);
         discardBuild(cb);
     }
     std::printf("  (goal >= 5000x on one core)\n");

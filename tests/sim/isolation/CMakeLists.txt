@@ -12,7 +12,7 @@ function(ks_cli_scenario name code regex)
   set_tests_properties(isolation.cli.${name} PROPERTIES
     ENVIRONMENT "KS_RESOURCES_DIR=${PROJECT_SOURCE_DIR}/resources")
 endfunction()
-ks_cli_scenario(template 0 "completed.*final pose"
+ks_cli_scenario(template 0 "real-time factor.*final pose.*distance.*bumps 0, cliffs 0, wheel drops 0.*completed at t = 20.00 s"
   run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --duration 20)
 ks_cli_scenario(crash 3 "abnormal termination at t = [0-9.]+ s \\(SIGSEGV: segmentation fault\\)"
   run ${ks_faults}/crash.c --duration 10)
