@@ -4,6 +4,7 @@
 // program with the region at fd 3 (and a command socket at fd 4 in interactive mode). Everything
 // the caller needs after a crash lives in the region: rows so far, console lines, the inputs of
 // the controller call in progress, the fault signal. See sim/src/isolation/shm_layout.h.
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <climits>
@@ -23,6 +24,7 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/time.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "shm_layout.h"
@@ -151,71 +153,125 @@ void installFaultHandlers()
     setrlimit(RLIMIT_CORE, &noCore);
 }
 
-// ---- watchdog: CPU-time samples; fires when one controller call used watchdog_s of CPU ----
+// ---- watchdog: fires when one controller call used watchdog_s of CPU time ----
 //
-// ITIMER_PROF delivers SIGPROF every `interval` of process CPU time. The handler counts the
-// samples that fall into the same controller call; (samples - 1) * interval is a lower bound of
-// the CPU time that call used, so the watchdog never fires early and fires within about one
-// scheduler tick after the limit. It costs no system call per controller call.
-// A call whose stack is still growing fast is recursing towards a stack overflow (8 MB of fresh
-// stack pages take ~30 ms of CPU here): the watchdog waits for that SIGSEGV, up to 20x the limit.
+// CPU-time timers (ITIMER_PROF, CLOCK_THREAD_CPUTIME_ID timers) only expire on scheduler ticks
+// (4 ms here), too coarse for a 10 ms limit; a one-shot timer per call costs two system calls
+// per tick (bench_isolation); a sampling signal would cut the student's sleep()s short. So a
+// watchdog thread wakes every `interval` (limit / 10, at most 1 ms) and reads the main thread's
+// CPU clock. From its first look inside a call, the CPU time since then is a lower bound of what
+// the call used: the watchdog never fires before the limit and fires within one interval after.
+// Nothing is done per controller call except two stores.
+// Over the limit, the thread signals the main thread once; the handler runs on the interrupted
+// stack and compares its depth with the call's: more than 1 MB deeper means a recursion on its
+// way to a stack overflow (8 MB of fresh stack pages take ~30 ms of CPU here), which gets 20x the
+// limit to end in SIGSEGV; anything else ends the run now.
 
-uint64_t g_wdCall = 0;
-uint32_t g_wdSamples = 0;
-uint32_t g_wdNeeded = 0;
+double g_wdLimit_s = 0.0;
 double g_wdInterval_s = 0.0;
-uintptr_t g_wdLastSp = 0;
-constexpr uintptr_t kRecursionGrowth = 64 * 1024;   ///< stack growth per sample that means recursion
-constexpr uint32_t kRecursionGrace = 20;            ///< times the limit a recursing call may run
+pthread_t g_mainThread;
+clockid_t g_mainCpuClock;
+std::atomic<uint32_t> g_wdIdle{0};        ///< interactive worker waiting for a command
+std::atomic<uint32_t> g_wdRecursing{0};   ///< set by the handler: the call is recursing
+std::atomic<uint64_t> g_wdAskedCall{0};   ///< call the thread asked the handler about (0 = none)
+constexpr uintptr_t kRecursionDepth = 1024 * 1024;
+constexpr double kRecursionGrace = 20.0;
 
-void onProfile(int)
+double cpuSeconds(clockid_t clock)
+{
+    timespec ts{};
+    clock_gettime(clock, &ts);
+    return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
+
+[[noreturn]] void fireWatchdog(double used_s)
+{
+    g_hdr->watchdogCpu_s = used_s;
+    g_hdr->watchdogFired.store(1, std::memory_order_relaxed);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    signal(SIGXCPU, SIG_DFL);
+    kill(getpid(), SIGXCPU);
+    _exit(125);
+}
+
+/** On the main thread, asked by the watchdog thread: recursion gets a grace period, else fire. */
+void onWatchdogAsk(int)
+{
+    volatile char here = 0;
+    const auto sp = uintptr_t(&here);
+    const uintptr_t callSp = g_hdr->callStackDepth;
+    if (!g_wdRecursing.load() && callSp > sp && callSp - sp > kRecursionDepth) {
+        g_wdRecursing.store(1);
+        g_wdAskedCall.store(0);   // the thread asks again at the end of the grace
+        return;
+    }
+    fireWatchdog(cpuSeconds(g_mainCpuClock));
+}
+
+void *watchdogThread(void *)
 {
     ShmHeader *h = g_hdr;
-    volatile char here = 0;   // the handler runs on the interrupted stack: this is its depth
-    const auto sp = uintptr_t(&here);
-    if (!h->inController.load(std::memory_order_relaxed)) {
-        g_wdSamples = 0;
-        return;
+    uint64_t call = 0;
+    bool inCall = false;
+    double first = 0.0;
+    for (;;) {
+        const double nap = g_wdIdle.load(std::memory_order_relaxed) ? 0.02 : g_wdInterval_s;
+        timespec ts{time_t(nap), long(std::fmod(nap, 1.0) * 1e9)};
+        nanosleep(&ts, nullptr);
+        if (h->inController.load(std::memory_order_relaxed) != 1) {
+            inCall = false;
+            continue;
+        }
+        const uint64_t c = h->calls.load(std::memory_order_relaxed);
+        const double cpu = cpuSeconds(g_mainCpuClock);
+        if (!inCall || c != call) {
+            inCall = true;
+            call = c;
+            first = cpu;
+            g_wdRecursing.store(0);
+            continue;
+        }
+        const double limit = g_wdRecursing.load() ? kRecursionGrace * g_wdLimit_s : g_wdLimit_s;
+        if (cpu - first >= limit && g_wdAskedCall.load() != c) {
+            g_wdAskedCall.store(c);
+            h->watchdogCpu_s = cpu - first;
+            pthread_kill(g_mainThread, SIGPROF);
+        }
     }
-    const uint64_t call = h->calls.load(std::memory_order_relaxed);
-    if (call != g_wdCall) {
-        g_wdCall = call;
-        g_wdSamples = 1;
-        g_wdLastSp = sp;
-        return;
-    }
-    ++g_wdSamples;
-    const bool recursing = g_wdLastSp > sp && g_wdLastSp - sp > kRecursionGrowth;
-    g_wdLastSp = sp;
-    const uint32_t needed = recursing ? g_wdNeeded * kRecursionGrace : g_wdNeeded;
-    if (g_wdSamples - 1 >= needed) {
-        h->watchdogCpu_s = (g_wdSamples - 1) * g_wdInterval_s;
-        h->watchdogFired.store(1, std::memory_order_relaxed);
-        std::atomic_signal_fence(std::memory_order_seq_cst);
-        signal(SIGXCPU, SIG_DFL);
-        raise(SIGXCPU);
-        _exit(125);
-    }
+    return nullptr;
 }
 
 void startWatchdog(double limit_s)
 {
     if (limit_s <= 0)
         return;
-    g_wdNeeded = 5;
-    g_wdInterval_s = limit_s / g_wdNeeded;
+    g_wdLimit_s = limit_s;
+    g_wdInterval_s = std::clamp(limit_s / 10.0, 1e-4, 1e-3);
+    g_mainThread = pthread_self();
+    if (pthread_getcpuclockid(g_mainThread, &g_mainCpuClock) != 0)
+        return;   // no watchdog; the caller's wall-clock guard still ends endless loops
     struct sigaction sa{};
-    sa.sa_handler = onProfile;
+    sa.sa_handler = onWatchdogAsk;
     sa.sa_flags = SA_RESTART;   // not SA_ONSTACK: the handler measures the interrupted stack
     sigemptyset(&sa.sa_mask);
     sigaction(SIGPROF, &sa, nullptr);
-    itimerval it{};
-    it.it_interval.tv_sec = time_t(g_wdInterval_s);
-    it.it_interval.tv_usec = suseconds_t(std::fmod(g_wdInterval_s, 1.0) * 1e6);
-    if (it.it_interval.tv_sec == 0 && it.it_interval.tv_usec == 0)
-        it.it_interval.tv_usec = 100;
-    it.it_value = it.it_interval;
-    setitimer(ITIMER_PROF, &it, nullptr);
+    // The thread must not take the fault signals meant for student code: it blocks everything.
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_SETMASK, &all, &old);
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    pthread_attr_setstacksize(&attr, 64 * 1024);
+    pthread_t thread;
+    if (pthread_create(&thread, &attr, watchdogThread, nullptr) == 0)
+        pthread_detach(thread);
+    pthread_attr_destroy(&attr);
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+}
+
+void armWatchdog(bool on)
+{
+    g_wdIdle.store(on ? 0 : 1, std::memory_order_relaxed);
 }
 
 // ---- the controller call, seen from the worker ----
@@ -233,6 +289,8 @@ void trampoline(const int16_t maxWheelSpeed, const int32_t netDistance, const in
     c.netDistance = netDistance;
     c.netAngle = netAngle;
     c.accel = accelAxes;
+    volatile char here = 0;
+    h->callStackDepth = uintptr_t(&here);   // for the watchdog's recursion check
     h->calls.store(h->calls.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
     h->inController.store(1, std::memory_order_relaxed);
     std::atomic_signal_fence(std::memory_order_seq_cst);
@@ -299,6 +357,7 @@ bool step(WorkerDriver &driver)
     for (;;) {
         Command cmd{};
         size_t got = 0;
+        armWatchdog(false);   // idle: no samples while waiting for the caller
         while (got < sizeof cmd) {
             ssize_t n = read(kCmdFd, reinterpret_cast<char *>(&cmd) + got, sizeof cmd - got);
             if (n == 0)
@@ -310,6 +369,7 @@ bool step(WorkerDriver &driver)
             }
             got += size_t(n);
         }
+        armWatchdog(true);
         switch (CommandKind(cmd.kind)) {
         case CommandKind::Advance:
             for (uint32_t i = 0; i < cmd.ticks; ++i) {

@@ -92,6 +92,7 @@ struct ShmHeader {
     std::atomic<uint64_t> calls;         ///< controller calls started
     std::atomic<uint32_t> watchdogFired;
     double watchdogCpu_s;                ///< CPU time of the call when the watchdog fired
+    uint64_t callStackDepth;             ///< stack address at the call's start (worker-internal)
     double period_s;                     ///< control period (for the caller's messages)
     /** Inputs of the current (or last) controller call: the last sensor packet at a crash. */
     TraceRow call;

@@ -149,6 +149,40 @@ INSTANTIATE_TEST_SUITE_P(
         return n.substr(0, n.find('.'));
     });
 
+/** A controller that burns `cpu_ms` of CPU time in each of its calls 20..29. */
+fs::path slowController(const TempFolder &dir, int cpu_ms)
+{
+    return dir.write("slow.c",
+                     "#include \"kobukiNavigationStatechart.h\"\n"
+                     "#include <time.h>\n"
+                     "static double cpuMs(void) { struct timespec t;\n"
+                     "  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); return t.tv_sec * 1e3 + t.tv_nsec / 1e6; }\n"
+                     "void KobukiNavigationStatechart(const int16_t maxWheelSpeed, const int32_t netDistance,\n"
+                     "  const int32_t netAngle, const KobukiSensors_t sensors, const accelerometer_t accelAxes,\n"
+                     "  int16_t *const pRightWheelSpeed, int16_t *const pLeftWheelSpeed, const bool isSimulator) {\n"
+                     "    static int calls;\n"
+                     "    if (++calls >= 20 && calls < 30) { double t0 = cpuMs(); while (cpuMs() - t0 < " +
+                         std::to_string(cpu_ms) + ") {} }\n"
+                     "    *pRightWheelSpeed = 0; *pLeftWheelSpeed = 0;\n"
+                     "}\n");
+}
+
+TEST(Isolation, TheWatchdogToleratesCallsUnderTheLimitAndCatchesOneCallOverIt)
+{
+    TempFolder dir;
+    ControllerBuild fast = mustBuild(slowController(dir, 7));
+    RunOutcome o = runIsolated(fast, spec(4.0));
+    discardBuild(fast);
+    EXPECT_EQ(o.end, RunEnd::Completed) << "ten calls of 7 ms CPU each are within the 10 ms limit: "
+                                        << o.message;
+    ControllerBuild slow = mustBuild(slowController(dir, 14));
+    o = runIsolated(slow, spec(4.0));
+    discardBuild(slow);
+    EXPECT_EQ(o.fault, FaultKind::Watchdog) << "one call of 14 ms CPU should trip the watchdog: " << o.message;
+    ASSERT_TRUE(o.faultRow.has_value());
+    EXPECT_EQ(o.faultRow->tick, 19u) << "the first slow call (the 20th) should be the one reported";
+}
+
 TEST(Isolation, TheTemplateRunsToTheEndAfterACrashInAnotherRun)
 {
     ControllerBuild crash = mustBuild(kFaults / "crash.c");
