@@ -21,3 +21,10 @@ ks_cli_scenario(compile_error 2 "broken.c:[0-9]+:[0-9]+: error"
 ks_cli_scenario(bad_world 2 "no-such-world"
   run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --world no-such-world)
 ks_cli_scenario(demo 0 "real-time factor" --headless)
+ks_cli_scenario(json 0 "\"end\": \"completed\".*\"ticks\": 63,"
+  run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --duration 5 --json)
+ks_cli_scenario(exit_fixture 3 "abnormal termination at t = [0-9.]+ s \\(the controller called exit\\(3\\)\\).*last sensor packet"
+  run ${ks_faults}/exit.c --world obstacle-front --duration 10)
+ks_cli_scenario(bad_press 2 "--press 'B7@1'"
+  run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --press B7@1)
+ks_cli_scenario(help 0 "Exit codes: 0 completed, 3 abnormal.*--profile robot.cybersim" run --help)

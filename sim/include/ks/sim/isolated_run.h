@@ -95,7 +95,13 @@ struct RunOutcome {
     std::optional<TraceRow> faultRow;
 };
 
-/** Runs a built controller in a fresh worker process and waits for the outcome. Never throws for student faults. */
+/**
+ * Runs a built controller in a fresh ks-sim-worker process (the whole simulation runs there;
+ * rows stream back through shared memory) and waits for the outcome, at most
+ * RunSpec::wallTimeout_s. Never throws and never crashes for student faults: a crash, abort,
+ * exit(), endless loop, stack overflow or loop fault ends as RunEnd::AbnormalTermination with
+ * the course's message; a missing worker or an unloadable world is RunEnd::WorkerError.
+ */
 RunOutcome runIsolated(const ControllerBuild &build, const RunSpec &spec);
 
 /**
@@ -119,12 +125,13 @@ public:
     std::vector<TraceRow> poll();
     /** Presses (down) or releases a button (0 = B0 Play). */
     void setButton(int button, bool down);
-    /** Ticks asked for and not yet produced. */
+    /** Ticks asked for and not yet produced (a GUI asks for more when this runs low). */
     uint64_t pendingTicks() const;
     /** Ends the run now (outcome: Completed at the current time). */
     void stop();
     bool ended() const;
-    const RunOutcome &outcome() const;     ///< valid once ended(); rows are those not yet polled
+    /** How the run ended, valid once ended(); its rows stay empty (rows come from advance()/poll()). */
+    const RunOutcome &outcome() const;
     std::vector<ConsoleLine> takeConsole();
 
 private:
