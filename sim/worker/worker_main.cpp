@@ -232,6 +232,8 @@ void *watchdogThread(void *)
             continue;
         }
         const double limit = g_wdRecursing.load() ? kRecursionGrace * g_wdLimit_s : g_wdLimit_s;
+        if (cpu - first >= 1.5 * kRecursionGrace * g_wdLimit_s)
+            fireWatchdog(cpu - first);   // the handler never answered (SIGPROF blocked or ignored)
         if (cpu - first >= limit && g_wdAskedCall.load() != c) {
             g_wdAskedCall.store(c);
             h->watchdogCpu_s = cpu - first;

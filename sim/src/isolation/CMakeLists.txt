@@ -1,4 +1,7 @@
 # sim/src/isolation: compile student controllers and run them in ks-sim-worker (part of ks_sim).
+# Under KS_SANITIZE the worker is sanitized like everything else; student modules are built
+# without sanitizers and load into it fine. The caller sets ASAN_OPTIONS for the worker so fault
+# signals reach its own handlers (handle_segv=0, ...) and student leaks are not reported.
 target_sources(ks_sim PRIVATE
   controller_build.cpp
   isolated_run.cpp

@@ -193,15 +193,18 @@ void classify(iso::ShmHeader *h, const iso::ExitStatus &st, bool killedByGuard, 
                     std::string(h->error, strnlen(h->error, sizeof h->error)));
         return;
     }
+    if (h->watchdogFired.load(std::memory_order_relaxed)) {
+        // By SIGXCPU, or by _exit when the controller blocked that signal.
+        char ms[32];
+        std::snprintf(ms, sizeof ms, "%g", spec.watchdog_s * 1000.0);
+        abnormal(FaultKind::Watchdog,
+                 std::string("watchdog: one call of KobukiNavigationStatechart ran for more than ") +
+                     ms + " ms of CPU time - an endless loop?",
+                 callTime);
+        return;
+    }
     if (st.signal) {
-        if (h->watchdogFired.load(std::memory_order_relaxed)) {
-            char ms[32];
-            std::snprintf(ms, sizeof ms, "%g", spec.watchdog_s * 1000.0);
-            abnormal(FaultKind::Watchdog,
-                     std::string("watchdog: one call of KobukiNavigationStatechart ran for more than ") +
-                         ms + " ms of CPU time - an endless loop?",
-                     callTime);
-        } else if (inCall) {
+        if (inCall) {
             abnormal(FaultKind::Signal, describeSignal(st.signal, h->stackOverflow != 0), callTime);
         } else {
             workerError("the simulator worker crashed (" + describeSignal(st.signal, false) +

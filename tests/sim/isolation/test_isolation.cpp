@@ -183,6 +183,44 @@ TEST(Isolation, TheWatchdogToleratesCallsUnderTheLimitAndCatchesOneCallOverIt)
     EXPECT_EQ(o.faultRow->tick, 19u) << "the first slow call (the 20th) should be the one reported";
 }
 
+/** A controller whose 10th call runs `body` (C statements). */
+fs::path hostileController(const TempFolder &dir, const std::string &includes, const std::string &body)
+{
+    return dir.write("hostile.c",
+                     "#include \"kobukiNavigationStatechart.h\"\n" + includes +
+                     "void KobukiNavigationStatechart(const int16_t maxWheelSpeed, const int32_t netDistance,\n"
+                     "  const int32_t netAngle, const KobukiSensors_t sensors, const accelerometer_t accelAxes,\n"
+                     "  int16_t *const pRightWheelSpeed, int16_t *const pLeftWheelSpeed, const bool isSimulator) {\n"
+                     "    static int calls;\n"
+                     "    if (++calls == 10) { " + body + " }\n"
+                     "    *pRightWheelSpeed = 0; *pLeftWheelSpeed = 0;\n"
+                     "}\n");
+}
+
+TEST(Isolation, HostileControllersCannotDisarmTheWatchdogOrHangTheCaller)
+{
+    TempFolder dir;
+    // Blocks every signal it can, then loops: the watchdog thread ends the run by itself.
+    ControllerBuild blocker = mustBuild(hostileController(
+        dir, "#include <signal.h>\n",
+        "sigset_t all; sigfillset(&all); sigprocmask(SIG_BLOCK, &all, 0); for (volatile int i = 1; i;) {}"));
+    RunSpec s = spec(4.0);
+    s.wallTimeout_s = 30.0;
+    RunOutcome o = runIsolated(blocker, s);
+    discardBuild(blocker);
+    EXPECT_EQ(o.fault, FaultKind::Watchdog) << "blocking signals must not defeat the watchdog: " << o.message;
+
+    // Leaves a child process behind that holds on for a minute: the run still ends at once.
+    ControllerBuild forker = mustBuild(hostileController(
+        dir, "#include <unistd.h>\n", "if (fork() == 0) { sleep(60); _exit(0); }"));
+    const auto t0 = std::chrono::steady_clock::now();
+    o = runIsolated(forker, spec(2.0));
+    discardBuild(forker);
+    EXPECT_EQ(o.end, RunEnd::Completed) << o.message;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0)
+        << "a forked child of the controller must not keep the run waiting";
+}
+
 TEST(Isolation, TheTemplateRunsToTheEndAfterACrashInAnotherRun)
 {
     ControllerBuild crash = mustBuild(kFaults / "crash.c");
