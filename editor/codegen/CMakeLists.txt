@@ -1,0 +1,16 @@
+# editor/codegen: ks::codegen - chart -> course-template C with anchors, compile check, import of template-shaped C.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+add_library(ks_codegen STATIC
+  src/codegen.cpp
+  src/compile_check.cpp
+  src/import_c.cpp
+)
+add_library(ks::codegen ALIAS ks_codegen)
+set_target_properties(ks_codegen PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(ks_codegen PUBLIC cxx_std_20)
+target_include_directories(ks_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ks_codegen PUBLIC ks::editor_model Qt6::Core)
+# Where the course headers are for `cc -fsyntax-only` (KS_COURSE_INCLUDE_DIR in the environment overrides).
+target_compile_definitions(ks_codegen PRIVATE
+  KS_COURSE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/nav/include")
+ks_set_warnings(ks_codegen)
