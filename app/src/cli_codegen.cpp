@@ -5,6 +5,7 @@
 #include "ks/codegen/codegen.h"
 #include "ks/codegen/import_c.h"
 #include "ks/editor/chart_file.h"
+#include "ks/editor/chart_layout.h"
 
 #include <QFile>
 #include <QDir>
@@ -70,6 +71,8 @@ int cmdCodegen(const Args &argsIn)
     p.value("--period-ms", "N", "control period baked into KS_CONTROL_PERIOD_MS (default 80)");
     p.flag("--check", "also compile the result with cc -fsyntax-only and report errors per element");
     p.flag("--import", "INPUT is a C controller: write a chart (.scxml) to --output");
+    p.flag("--normalize", "rewrite the chart INPUT in the canonical form (stable order, ids, a tidy "
+                          "layout for nodes without one) instead of generating C");
     if (!p.parse(args)) {
         std::cerr << "kobuki-studio codegen: " << p.error() << "\n";
         return kExitUsage;
@@ -101,6 +104,17 @@ int cmdCodegen(const Args &argsIn)
     if (!r.ok) {
         printDiagnostics(r.diagnostics);
         return kExitUsage;
+    }
+    if (p.has("--normalize")) {
+        printDiagnostics(r.diagnostics);
+        QString err;
+        const QString out = p.get("--output") ? outPath : chartPath;
+        if (!editor::saveChartFile(out, r.chart, editor::completeLayout(r.chart, r.layout), &err)) {
+            std::cerr << err.toStdString() << "\n";
+            return kExitUsage;
+        }
+        std::cout << "wrote " << out.toStdString() << "\n";
+        return kExitOk;
     }
     codegen::CodegenOptions o;
     o.controlPeriod_ms = int(period);

@@ -18,6 +18,14 @@ namespace {
 
 const QString kEnumType = QStringLiteral("robotState_t");
 
+int indentOf(const QString &l)
+{
+    int i = 0;
+    while (i < l.size() && (l[i] == QLatin1Char(' ') || l[i] == QLatin1Char('\t')))
+        ++i;
+    return i;
+}
+
 /** Collects lines and the exact spans of user code. */
 class Emitter {
 public:
@@ -28,12 +36,21 @@ public:
               const QString &field)
     {
         const int first = next();
-        for (QString l : text.split(QLatin1Char('\n'))) {
+        QStringList lines = text.split(QLatin1Char('\n'));
+        int common = 1 << 20;
+        for (QString &l : lines) {
             if (l.endsWith(QLatin1Char('\r')))
                 l.chop(1);
-            if (l.trimmed().isEmpty())
+            l.replace(QLatin1Char('\t'), QLatin1String("    "));
+            while (l.endsWith(QLatin1Char(' ')))
+                l.chop(1);
+            if (!l.isEmpty())
+                common = std::min(common, indentOf(l));
+        }
+        for (const QString &l : lines) {
+            if (l.isEmpty())
                 continue; // blank lines would end an anchor's block
-            m_lines << indent + l.trimmed();
+            m_lines << indent + l.mid(common); // keeps the code's own relative indentation
         }
         if (next() > first)
             m_spans.push_back({element, field, first, next() - 1});
@@ -554,14 +571,6 @@ private:
     bool m_leafTimer = false, m_timeInStateUsed = false, m_entryExit = false;
     QString m_initialLeaf;
 };
-
-int indentOf(const QString &l)
-{
-    int i = 0;
-    while (i < l.size() && (l[i] == QLatin1Char(' ') || l[i] == QLatin1Char('\t')))
-        ++i;
-    return i;
-}
 
 } // namespace
 

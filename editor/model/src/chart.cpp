@@ -248,6 +248,16 @@ void Chart::sortNodesTreeOrder()
         if (!placed.contains(n.id))
             out.push_back(n);
     nodes = out;
+    // Transitions follow their source's place, then priority: one canonical order for a chart.
+    QMap<QString, int> index;
+    for (int i = 0; i < nodes.size(); ++i)
+        index.insert(nodes[i].id, i);
+    std::stable_sort(transitions.begin(), transitions.end(),
+                     [&](const Transition &a, const Transition &b) {
+                         const int ia = index.value(a.source, 1 << 30);
+                         const int ib = index.value(b.source, 1 << 30);
+                         return ia != ib ? ia < ib : a.priority < b.priority;
+                     });
 }
 
 } // namespace ks::editor

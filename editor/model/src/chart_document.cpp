@@ -90,9 +90,11 @@ void ChartDocument::applySnapshot(const ChartSnapshot &s)
 
 void ChartDocument::commit(const ChartSnapshot &after, const QString &text, int mergeKind, int dragId)
 {
-    if (after == m_s)
+    ChartSnapshot canonical = after;
+    canonical.chart.sortNodesTreeOrder();
+    if (canonical == m_s)
         return;
-    m_undo.push(new SnapshotCommand(this, m_s, after, text, mergeKind, dragId));
+    m_undo.push(new SnapshotCommand(this, m_s, canonical, text, mergeKind, dragId));
 }
 
 QString ChartDocument::uniqueName(const QString &base) const

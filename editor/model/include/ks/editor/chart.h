@@ -96,7 +96,8 @@ struct Chart {
     QString nextId(const QString &prefix) const;
     /** Renumbers the priorities of each source's transitions to 1..n, keeping their order. */
     void normalizePriorities();
-    /** Depth-first document order of nodes: parents before their children, siblings kept in order. */
+    /** Canonical order: nodes depth-first (parents before children, siblings kept in order),
+     *  transitions by their source's place, then priority. */
     void sortNodesTreeOrder();
 };
 

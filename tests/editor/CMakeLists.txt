@@ -1,0 +1,31 @@
+# tests/editor: the chart model and file format, code generation (golden files, both compilers,
+# behaviour equal to the hand-written template), import, and the chart editor widgets (GUI builds).
+ks_add_gtest(ks_editor_model_test
+  SOURCES chart_model_test.cpp chart_file_test.cpp
+  LIBS ks::editor_model)
+
+# The bundled template and the C generated from its chart, linked side by side under two names.
+add_library(ks_test_template_ref OBJECT ${PROJECT_SOURCE_DIR}/resources/controllers/template.c)
+target_compile_definitions(ks_test_template_ref PRIVATE KobukiNavigationStatechart=ks_ref_template)
+add_library(ks_test_template_gen OBJECT golden/template.c)
+target_compile_definitions(ks_test_template_gen PRIVATE KobukiNavigationStatechart=ks_gen_template)
+foreach(t ks_test_template_ref ks_test_template_gen)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/nav/include)
+  set_target_properties(${t} PROPERTIES C_STANDARD 99)
+  ks_set_warnings(${t})
+endforeach()
+
+ks_add_gtest(ks_codegen_test
+  SOURCES codegen_test.cpp template_equivalence_test.cpp import_test.cpp
+          $<TARGET_OBJECTS:ks_test_template_ref> $<TARGET_OBJECTS:ks_test_template_gen>
+  LIBS ks::codegen)
+target_compile_definitions(ks_codegen_test PRIVATE
+  KS_TEST_ARM_CC="arm-linux-gnueabi-gcc" KS_TEST_HOST_CC="gcc")
+target_include_directories(ks_codegen_test PRIVATE ${PROJECT_SOURCE_DIR}/nav/include)
+
+if(KS_BUILD_GUI AND TARGET ks_editor_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chart_editor_test.cpp)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+  ks_add_gtest(ks_chart_editor_test
+    SOURCES chart_editor_test.cpp
+    LIBS ks::editor_ui Qt6::Test)
+endif()
