@@ -1,0 +1,107 @@
+// chart_editor.h - the statechart editor widget the IDE puts in a tab: diagram, palette, properties, C.
+#pragma once
+
+#include "ks/codegen/codegen.h"
+#include "ks/editor/chart_document.h"
+
+#include <QWidget>
+
+class QGraphicsView;
+class QLineEdit;
+class QListWidget;
+class QPlainTextEdit;
+class QStackedWidget;
+class QTableWidget;
+class QSpinBox;
+class QActionGroup;
+
+namespace ks::editor {
+
+class ChartScene;
+class ChartView;
+
+/**
+ * A chart editor: toolbar and palette (select, state, initial, history, connect), the diagram,
+ * a property panel for the selection, the validation list and the generated C (read-only).
+ * Every change goes through document() and can be undone. Selecting an element selects its
+ * generated C lines (generatedLinesSelected) and back (selectElementAtGeneratedLine).
+ */
+class ChartEditor : public QWidget {
+    Q_OBJECT
+public:
+    explicit ChartEditor(QWidget *parent = nullptr);
+    ~ChartEditor() override;
+
+    /** Opens a chart; false with *error (file:line: message lines) on failure. */
+    bool load(const QString &path, QString *error = nullptr);
+    /** Saves to path (or the current file). */
+    bool save(const QString &path = QString(), QString *error = nullptr);
+    ChartDocument *document() const { return m_doc; }
+    ChartScene *scene() const { return m_scene; }
+    QGraphicsView *view() const;
+    QStringList selectedIds() const;
+    /** The C generated from the current chart (ok == false while the chart has errors). */
+    const codegen::GeneratedCode &generatedCode() const { return m_code; }
+    /** Exports the diagram as .png or .svg (by extension). */
+    bool exportImage(const QString &path, QString *error = nullptr);
+    /** The inline rename field (visible while renaming). */
+    QLineEdit *renameEditor() const { return m_rename; }
+    /** The findings shown in the validation list. */
+    const ChartDiagnostics &diagnostics() const { return m_diagnostics; }
+
+public slots:
+    /** Highlights the active state while simulating (empty = none). */
+    void setActiveState(const QString &id);
+    /** Selects one element (e.g. from a click in the C code). */
+    void selectElement(const QString &id);
+    /** Selects the element generated at a line of the C code. */
+    void selectElementAtGeneratedLine(int line);
+    void startRename(const QString &id);
+    void tidyLayout();
+    /** Compiles the generated C (cc -fsyntax-only) and marks the elements with errors. */
+    void checkCompiles();
+    void copySelection();
+    void paste();
+    void deleteSelection();
+    void zoomBy(double factor);
+    void zoomToFit();
+
+signals:
+    void selectionChanged(const QStringList &ids);
+    /** Lines (1-based) of the generated C that belong to the selection. */
+    void generatedLinesSelected(const QVector<int> &lines);
+    void generatedCodeChanged();
+    void modificationChanged(bool modified);
+
+private:
+    void buildUi();
+    void onSemanticsChanged();
+    void onSelection(const QStringList &ids);
+    void refreshProperties();
+    void commitRename();
+    void refreshDiagnostics(const ChartDiagnostics &extra = {});
+
+    ChartDocument *m_doc;
+    ChartScene *m_scene;
+    ChartView *m_view = nullptr;
+    QActionGroup *m_tools = nullptr;
+    QLineEdit *m_rename = nullptr;
+    QString m_renaming;
+    QStackedWidget *m_props = nullptr;
+    QListWidget *m_diagList = nullptr;
+    QPlainTextEdit *m_codeView = nullptr;
+    // property widgets
+    QLineEdit *m_chartName = nullptr, *m_stateName = nullptr, *m_guard = nullptr;
+    QPlainTextEdit *m_chartComment = nullptr, *m_entry = nullptr, *m_during = nullptr, *m_exit = nullptr,
+                   *m_stateComment = nullptr, *m_action = nullptr, *m_transComment = nullptr;
+    QSpinBox *m_after = nullptr, *m_priority = nullptr;
+    QTableWidget *m_vars = nullptr;
+    bool m_refreshing = false;
+    codegen::GeneratedCode m_code;
+    ChartDiagnostics m_diagnostics, m_compileDiagnostics;
+};
+
+/** Renders a chart file to .png or .svg without showing a window (needs a QApplication). */
+bool exportChartFile(const QString &chartPath, const QString &outPath, QString *error = nullptr);
+
+} // namespace ks::editor

@@ -1,0 +1,590 @@
+// chart_scene.cpp - diagram items (states, pseudo-states, transitions) and the mouse tools.
+#include "chart_scene.h"
+
+#include "ks/editor/chart_layout.h"
+
+#include <QGraphicsItem>
+#include <QGraphicsLineItem>
+#include <QGraphicsSceneMouseEvent>
+#include <QPainter>
+#include <QtMath>
+
+namespace ks::editor {
+namespace {
+
+const QColor kInk(40, 44, 52);
+const QColor kSelect(30, 120, 220);
+const QColor kActive(60, 170, 90);
+const QColor kError(210, 50, 50);
+const QColor kWarning(220, 140, 20);
+constexpr int kNodeType = QGraphicsItem::UserType + 1;
+constexpr int kEdgeType = QGraphicsItem::UserType + 2;
+
+/** A state or pseudo-state. */
+class NodeItem : public QGraphicsItem {
+public:
+    QString id, title, body;
+    NodeKind kind = NodeKind::State;
+    bool composite = false, selected = false, active = false;
+    int mark = 0; // 0 none, 1 warning, 2 error
+    QRectF rect;
+
+    int type() const override { return kNodeType; }
+    QRectF boundingRect() const override { return rect.adjusted(-4, -4, 4, 4); }
+    QPainterPath shape() const override
+    {
+        QPainterPath p;
+        if (kind == NodeKind::State)
+            p.addRoundedRect(rect, 10, 10);
+        else
+            p.addEllipse(rect);
+        return p;
+    }
+    void paint(QPainter *p, const QStyleOptionGraphicsItem *, QWidget *) override
+    {
+        p->setRenderHint(QPainter::Antialiasing);
+        QColor border = mark == 2 ? kError : mark == 1 ? kWarning : kInk;
+        QPen pen(selected ? kSelect : border, selected || mark ? 2.5 : 1.4);
+        if (kind == NodeKind::Initial) {
+            p->setPen(Qt::NoPen);
+            p->setBrush(selected ? kSelect : kInk);
+            p->drawEllipse(rect);
+            return;
+        }
+        if (kind == NodeKind::History) {
+            p->setPen(pen);
+            p->setBrush(Qt::white);
+            p->drawEllipse(rect);
+            p->setPen(kInk);
+            QFont f = p->font();
+            f.setBold(true);
+            f.setPointSizeF(9);
+            p->setFont(f);
+            p->drawText(rect, Qt::AlignCenter, QStringLiteral("H"));
+            return;
+        }
+        p->setPen(pen);
+        p->setBrush(active ? QColor(215, 245, 220) : composite ? QColor(246, 248, 252) : QColor(255, 255, 250));
+        p->drawRoundedRect(rect, 10, 10);
+        QFont f = p->font();
+        f.setBold(true);
+        f.setPointSizeF(9.5);
+        p->setFont(f);
+        p->setPen(kInk);
+        const QRectF titleRect(rect.left() + 8, rect.top() + 4, rect.width() - 16, kTitleHeight - 8);
+        p->drawText(titleRect, Qt::AlignLeft | Qt::AlignVCenter,
+                    QFontMetricsF(f).elidedText(title, Qt::ElideRight, titleRect.width()));
+        if (composite) {
+            p->setPen(QPen(kInk, 0.8));
+            p->drawLine(QPointF(rect.left(), rect.top() + kTitleHeight - 4),
+                        QPointF(rect.right(), rect.top() + kTitleHeight - 4));
+        }
+        if (!body.isEmpty() && !composite) {
+            QFont small = p->font();
+            small.setBold(false);
+            small.setPointSizeF(7.5);
+            p->setFont(small);
+            p->setPen(QColor(90, 90, 90));
+            p->drawText(rect.adjusted(8, kTitleHeight - 6, -8, -4), Qt::AlignLeft | Qt::AlignTop, body);
+        }
+        if (mark) {
+            const QRectF badge(rect.right() - 16, rect.top() - 6, 16, 16);
+            p->setPen(Qt::NoPen);
+            p->setBrush(mark == 2 ? kError : kWarning);
+            p->drawEllipse(badge);
+            p->setPen(Qt::white);
+            p->drawText(badge, Qt::AlignCenter, QStringLiteral("!"));
+        }
+        if (selected) { // resize grip
+            p->setPen(Qt::NoPen);
+            p->setBrush(kSelect);
+            p->drawRect(QRectF(rect.bottomRight() - QPointF(7, 7), QSizeF(7, 7)));
+        }
+    }
+};
+
+/** A transition: a line (or a loop) with an arrowhead, its priority and its label. */
+class EdgeItem : public QGraphicsItem {
+public:
+    QString id, label;
+    int priority = 1;
+    bool showPriority = true, selected = false;
+    int mark = 0;
+    QPainterPath path;
+    QPolygonF arrow;
+    QPointF labelPos, priorityPos;
+
+    int type() const override { return kEdgeType; }
+    QRectF labelRect() const
+    {
+        QFont f;
+        f.setPointSizeF(8);
+        const QRectF r = QFontMetricsF(f).boundingRect(QRectF(0, 0, 260, 200), Qt::TextWordWrap, label);
+        return QRectF(labelPos - QPointF(r.width() / 2, r.height() / 2), r.size()).adjusted(-3, -1, 3, 1);
+    }
+    QRectF boundingRect() const override
+    {
+        return path.boundingRect().united(arrow.boundingRect()).united(labelRect()).adjusted(-12, -12, 12, 12);
+    }
+    QPainterPath shape() const override
+    {
+        QPainterPathStroker s;
+        s.setWidth(10);
+        QPainterPath p = s.createStroke(path);
+        p.addRect(labelRect());
+        return p;
+    }
+    void paint(QPainter *p, const QStyleOptionGraphicsItem *, QWidget *) override
+    {
+        p->setRenderHint(QPainter::Antialiasing);
+        const QColor c = selected ? kSelect : mark == 2 ? kError : mark == 1 ? kWarning : kInk;
+        p->setPen(QPen(c, selected ? 2.2 : 1.3));
+        p->setBrush(Qt::NoBrush);
+        p->drawPath(path);
+        p->setBrush(c);
+        p->drawPolygon(arrow);
+        QFont f = p->font();
+        f.setPointSizeF(8);
+        p->setFont(f);
+        if (!label.isEmpty()) {
+            const QRectF r = labelRect();
+            p->setPen(Qt::NoPen);
+            p->setBrush(QColor(255, 255, 255, 220));
+            p->drawRect(r);
+            p->setPen(c);
+            p->drawText(r, Qt::AlignCenter | Qt::TextWordWrap, label);
+        }
+        if (showPriority) {
+            const QRectF b(priorityPos - QPointF(7, 7), QSizeF(14, 14));
+            p->setPen(QPen(c, 1));
+            p->setBrush(Qt::white);
+            p->drawEllipse(b);
+            p->drawText(b, Qt::AlignCenter, QString::number(priority));
+        }
+    }
+};
+
+// Where the segment from the rectangle's centre towards `toward` leaves the shape.
+QPointF borderPoint(const QRectF &r, bool ellipse, const QPointF &toward)
+{
+    const QPointF c = r.center();
+    const QPointF d = toward - c;
+    if (qFuzzyIsNull(d.x()) && qFuzzyIsNull(d.y()))
+        return c;
+    if (ellipse) {
+        const double len = std::hypot(d.x(), d.y());
+        return c + d / len * (r.width() / 2);
+    }
+    const double sx = std::fabs(d.x()) > 1e-9 ? (r.width() / 2) / std::fabs(d.x()) : 1e9;
+    const double sy = std::fabs(d.y()) > 1e-9 ? (r.height() / 2) / std::fabs(d.y()) : 1e9;
+    return c + d * std::min(sx, sy);
+}
+
+QPolygonF arrowHead(const QPointF &tip, const QPointF &from)
+{
+    const QPointF d = tip - from;
+    const double len = std::hypot(d.x(), d.y());
+    if (len < 1e-6)
+        return {};
+    const QPointF u = d / len, n(-u.y(), u.x());
+    return QPolygonF({tip, tip - u * 10 + n * 4.5, tip - u * 10 - n * 4.5});
+}
+
+QString shortText(const QString &s, int max)
+{
+    const QString t = s.simplified();
+    return t.size() > max ? t.left(max - 1) + QChar(0x2026) : t;
+}
+
+} // namespace
+
+ChartScene::ChartScene(ChartDocument *doc, QObject *parent) : QGraphicsScene(parent), m_doc(doc)
+{
+    connect(doc, &ChartDocument::changed, this, &ChartScene::rebuild);
+    rebuild();
+}
+
+void ChartScene::setTool(ChartTool tool)
+{
+    m_tool = tool;
+}
+
+void ChartScene::setSelectedIds(const QStringList &ids)
+{
+    select(ids);
+}
+
+void ChartScene::select(const QStringList &ids)
+{
+    QStringList valid;
+    for (const auto &id : ids)
+        if ((m_doc->chart().node(id) || m_doc->chart().transition(id)) && !valid.contains(id))
+            valid << id;
+    if (valid == m_selection)
+        return;
+    m_selection = valid;
+    rebuild();
+    emit selectionChangedIds(m_selection);
+}
+
+void ChartScene::setActiveState(const QString &id)
+{
+    if (id == m_active)
+        return;
+    m_active = id;
+    rebuild();
+}
+
+void ChartScene::setDiagnostics(const ChartDiagnostics &d)
+{
+    m_marks.clear();
+    m_markIsError.clear();
+    for (const auto &x : d) {
+        if (x.element.isEmpty())
+            continue;
+        m_marks[x.element] << x.format();
+        m_markIsError[x.element] = m_markIsError.value(x.element) || x.severity == Severity::Error;
+    }
+    rebuild();
+}
+
+void ChartScene::rebuild()
+{
+    // Items are transient views of the document; the connect/rubber helpers survive.
+    for (QGraphicsItem *it : items())
+        if (it->type() == kNodeType || it->type() == kEdgeType)
+            delete it;
+    const Chart &c = m_doc->chart();
+    const Layout &l = m_doc->layout();
+    QStringList keep;
+    for (const auto &id : m_selection)
+        if (c.node(id) || c.transition(id))
+            keep << id;
+    const bool selectionShrank = keep != m_selection;
+    m_selection = keep;
+
+    QMap<QString, NodeItem *> nodes;
+    for (const auto &n : c.nodes) {
+        auto *it = new NodeItem;
+        it->id = n.id;
+        it->kind = n.kind;
+        it->title = n.name;
+        it->composite = c.isComposite(n.id);
+        it->rect = l.nodes.value(n.id, QRectF(0, 0, n.kind == NodeKind::State ? kStateWidth : kPseudoSize,
+                                              n.kind == NodeKind::State ? kStateHeight : kPseudoSize));
+        QStringList body;
+        if (!n.entry.trimmed().isEmpty())
+            body << QStringLiteral("entry: ") + shortText(n.entry, 40);
+        if (!n.during.trimmed().isEmpty())
+            body << QStringLiteral("during: ") + shortText(n.during, 40);
+        if (!n.exit.trimmed().isEmpty())
+            body << QStringLiteral("exit: ") + shortText(n.exit, 40);
+        it->body = body.join(QLatin1Char('\n'));
+        it->selected = m_selection.contains(n.id);
+        it->active = n.id == m_active || (!m_active.isEmpty() && c.ancestors(m_active).contains(n.id));
+        it->mark = m_marks.contains(n.id) ? (m_markIsError.value(n.id) ? 2 : 1) : 0;
+        it->setZValue(c.ancestors(n.id).size() * 2 + (n.kind == NodeKind::State ? 0 : 1));
+        if (it->mark)
+            it->setToolTip(m_marks.value(n.id).join(QLatin1Char('\n')));
+        else if (!n.comment.isEmpty())
+            it->setToolTip(n.comment);
+        addItem(it);
+        nodes.insert(n.id, it);
+    }
+    for (const auto &t : c.transitions) {
+        NodeItem *s = nodes.value(t.source);
+        NodeItem *d = nodes.value(t.target);
+        if (!s || !d)
+            continue;
+        auto *e = new EdgeItem;
+        e->id = t.id;
+        e->priority = t.priority;
+        e->showPriority = s->kind == NodeKind::State;
+        e->selected = m_selection.contains(t.id);
+        e->mark = m_marks.contains(t.id) ? (m_markIsError.value(t.id) ? 2 : 1) : 0;
+        QStringList parts;
+        if (t.after_ms > 0)
+            parts << QStringLiteral("after(%1 ms)").arg(t.after_ms);
+        if (!t.guard.trimmed().isEmpty())
+            parts << QStringLiteral("[%1]").arg(shortText(t.guard, 48));
+        QString label = parts.join(QLatin1Char(' '));
+        if (!t.action.trimmed().isEmpty())
+            label += (label.isEmpty() ? QString() : QStringLiteral("\n")) + QStringLiteral("/ ") + shortText(t.action, 48);
+        e->label = label;
+        const bool sEll = s->kind != NodeKind::State, dEll = d->kind != NodeKind::State;
+        if (t.source == t.target) {
+            const QPointF a = s->rect.topRight() + QPointF(-30, 0);
+            const QPointF b = s->rect.topRight() + QPointF(0, 20);
+            QPainterPath p(a);
+            p.cubicTo(a + QPointF(0, -45), b + QPointF(45, 0), b);
+            e->path = p;
+            e->arrow = arrowHead(b, b + QPointF(20, -6));
+            e->labelPos = s->rect.topRight() + QPointF(30, -30);
+            e->priorityPos = a + QPointF(0, -12);
+        } else {
+            // Two transitions between the same pair are drawn side by side.
+            bool reverse = false;
+            for (const auto &o : c.transitions)
+                reverse = reverse || (o.source == t.target && o.target == t.source);
+            QPointF sc = s->rect.center(), dc = d->rect.center();
+            const bool nested = c.ancestors(t.target).contains(t.source) || c.ancestors(t.source).contains(t.target);
+            if (nested) // into/out of an enclosing state: start from its top edge
+                (c.ancestors(t.target).contains(t.source) ? sc : dc) =
+                    QPointF((c.ancestors(t.target).contains(t.source) ? dc : sc).x(),
+                            (c.ancestors(t.target).contains(t.source) ? s->rect : d->rect).top());
+            QPointF off;
+            if (reverse) {
+                const QPointF dd = dc - sc;
+                const double len = std::max(1.0, std::hypot(dd.x(), dd.y()));
+                off = QPointF(-dd.y(), dd.x()) / len * 7.0;
+            }
+            const QPointF a = nested && c.ancestors(t.target).contains(t.source) ? sc + off
+                                                                                 : borderPoint(s->rect, sEll, dc + off) + off;
+            const QPointF b = nested && c.ancestors(t.source).contains(t.target) ? dc + off
+                                                                                 : borderPoint(d->rect, dEll, sc + off) + off;
+            QPainterPath p(a);
+            p.lineTo(b);
+            e->path = p;
+            e->arrow = arrowHead(b, a);
+            const QPointF mid = (a + b) / 2;
+            e->labelPos = mid + l.labels.value(t.id) + off * 2.5;
+            const QPointF u = (b - a) / std::max(1.0, std::hypot((b - a).x(), (b - a).y()));
+            e->priorityPos = a + u * 16 + QPointF(-u.y(), u.x()) * 9;
+        }
+        e->setZValue(1000);
+        if (e->mark)
+            e->setToolTip(m_marks.value(t.id).join(QLatin1Char('\n')));
+        addItem(e);
+    }
+    setSceneRect(chartBounds().united(QRectF(0, 0, 800, 600)));
+    if (selectionShrank)
+        emit selectionChangedIds(m_selection);
+}
+
+QRectF ChartScene::chartBounds() const
+{
+    QRectF r;
+    for (QGraphicsItem *it : items())
+        if (it->type() == kNodeType || it->type() == kEdgeType)
+            r = r.united(it->sceneBoundingRect());
+    return r.isNull() ? QRectF(0, 0, 200, 100) : r.adjusted(-20, -20, 20, 20);
+}
+
+QPointF ChartScene::anchorOf(const QString &id) const
+{
+    for (QGraphicsItem *it : items()) {
+        if (it->type() == kNodeType && static_cast<NodeItem *>(it)->id == id)
+            return static_cast<NodeItem *>(it)->rect.center();
+        if (it->type() == kEdgeType && static_cast<EdgeItem *>(it)->id == id)
+            return static_cast<EdgeItem *>(it)->labelPos;
+    }
+    return {};
+}
+
+QString ChartScene::nodeAt(const QPointF &p) const
+{
+    for (QGraphicsItem *it : items(p, Qt::IntersectsItemShape, Qt::DescendingOrder))
+        if (it->type() == kNodeType)
+            return static_cast<NodeItem *>(it)->id;
+    return {};
+}
+
+QString ChartScene::elementAt(const QPointF &p) const
+{
+    for (QGraphicsItem *it : items(p, Qt::IntersectsItemShape, Qt::DescendingOrder)) {
+        if (it->type() == kEdgeType)
+            return static_cast<EdgeItem *>(it)->id;
+        if (it->type() == kNodeType)
+            return static_cast<NodeItem *>(it)->id;
+    }
+    return {};
+}
+
+QString ChartScene::containerAt(const QPointF &p, const QStringList &exclude) const
+{
+    const Chart &c = m_doc->chart();
+    for (QGraphicsItem *it : items(p, Qt::IntersectsItemShape, Qt::DescendingOrder)) {
+        if (it->type() != kNodeType)
+            continue;
+        const auto *n = static_cast<NodeItem *>(it);
+        if (n->kind != NodeKind::State)
+            continue;
+        bool excluded = false;
+        for (const auto &x : exclude)
+            excluded = excluded || c.containsOrIs(x, n->id);
+        if (!excluded)
+            return n->id;
+    }
+    return {};
+}
+
+void ChartScene::mousePressEvent(QGraphicsSceneMouseEvent *e)
+{
+    if (e->button() != Qt::LeftButton) {
+        QGraphicsScene::mousePressEvent(e);
+        return;
+    }
+    m_pressPos = e->scenePos();
+    const QString hit = elementAt(e->scenePos());
+    const QString node = nodeAt(e->scenePos());
+    const bool connect = m_tool == ChartTool::Connect || (e->modifiers() & Qt::AltModifier);
+    if (connect && !node.isEmpty()) {
+        m_drag = Drag::Connect;
+        m_dragNode = node;
+        m_connectLine = addLine(QLineF(m_pressPos, m_pressPos), QPen(kSelect, 1.5, Qt::DashLine));
+        m_connectLine->setZValue(2000);
+        return;
+    }
+    if (m_tool == ChartTool::AddState) {
+        m_drag = Drag::Create;
+        m_rubber = addRect(QRectF(m_pressPos, QSizeF()), QPen(kSelect, 1, Qt::DashLine));
+        m_rubber->setZValue(2000);
+        return;
+    }
+    if (m_tool == ChartTool::AddInitial || m_tool == ChartTool::AddHistory) {
+        const QString parent = containerAt(e->scenePos());
+        const QPointF p(snapToGrid(m_pressPos.x() - kPseudoSize / 2), snapToGrid(m_pressPos.y() - kPseudoSize / 2));
+        const QString id = m_doc->addPseudoState(
+            m_tool == ChartTool::AddInitial ? NodeKind::Initial : NodeKind::History, parent, p);
+        if (!id.isEmpty())
+            select({id});
+        return;
+    }
+    if (hit.isEmpty()) {
+        m_drag = Drag::Rubber;
+        if (!(e->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)))
+            select({});
+        m_rubber = addRect(QRectF(m_pressPos, QSizeF()), QPen(kSelect, 1, Qt::DashLine), QColor(30, 120, 220, 30));
+        m_rubber->setZValue(2000);
+        return;
+    }
+    QStringList sel = m_selection;
+    if (e->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) {
+        if (sel.contains(hit))
+            sel.removeAll(hit);
+        else
+            sel << hit;
+    } else if (!sel.contains(hit)) {
+        sel = {hit};
+    }
+    select(sel);
+    if (!m_doc->chart().node(hit))
+        return;
+    const QRectF r = m_doc->layout().nodes.value(hit);
+    m_dragNode = hit;
+    m_startTopLeft = r.topLeft();
+    m_dragId = m_doc->newDragId();
+    const QPointF grip = r.bottomRight() - m_pressPos;
+    const bool resizable = m_doc->chart().node(hit)->kind == NodeKind::State;
+    m_drag = (resizable && grip.x() >= 0 && grip.x() < 10 && grip.y() >= 0 && grip.y() < 10) ? Drag::Resize
+                                                                                             : Drag::Move;
+}
+
+void ChartScene::mouseMoveEvent(QGraphicsSceneMouseEvent *e)
+{
+    const QPointF p = e->scenePos();
+    switch (m_drag) {
+    case Drag::Connect:
+        m_connectLine->setLine(QLineF(m_pressPos, p));
+        break;
+    case Drag::Rubber:
+    case Drag::Create:
+        m_rubber->setRect(QRectF(m_pressPos, p).normalized());
+        break;
+    case Drag::Move: {
+        const QRectF cur = m_doc->layout().nodes.value(m_dragNode);
+        const QPointF target(snapToGrid(m_startTopLeft.x() + p.x() - m_pressPos.x()),
+                             snapToGrid(m_startTopLeft.y() + p.y() - m_pressPos.y()));
+        const QPointF delta = target - cur.topLeft();
+        if (!delta.isNull()) {
+            QStringList nodes;
+            for (const auto &id : m_selection)
+                if (m_doc->chart().node(id))
+                    nodes << id;
+            m_doc->moveNodes(nodes, delta, m_dragId);
+        }
+        break;
+    }
+    case Drag::Resize: {
+        QRectF r = m_doc->layout().nodes.value(m_dragNode);
+        r.setBottomRight(QPointF(std::max(r.left() + 60, snapToGrid(p.x())), std::max(r.top() + 40, snapToGrid(p.y()))));
+        m_doc->setNodeRect(m_dragNode, r, m_dragId);
+        break;
+    }
+    case Drag::None:
+        QGraphicsScene::mouseMoveEvent(e);
+        break;
+    }
+}
+
+void ChartScene::mouseReleaseEvent(QGraphicsSceneMouseEvent *e)
+{
+    const QPointF p = e->scenePos();
+    const Drag drag = m_drag;
+    m_drag = Drag::None;
+    if (drag == Drag::Connect) {
+        delete m_connectLine;
+        m_connectLine = nullptr;
+        const QString target = nodeAt(p);
+        if (!target.isEmpty() && (target != m_dragNode || QLineF(m_pressPos, p).length() > 2)) {
+            const QString id = m_doc->addTransition(m_dragNode, target);
+            if (!id.isEmpty())
+                select({id});
+        }
+    } else if (drag == Drag::Rubber) {
+        const QRectF r = m_rubber->rect();
+        delete m_rubber;
+        m_rubber = nullptr;
+        QStringList sel = m_selection;
+        for (const auto &n : m_doc->chart().nodes)
+            if (r.contains(m_doc->layout().nodes.value(n.id)) && !sel.contains(n.id))
+                sel << n.id;
+        select(sel);
+    } else if (drag == Drag::Create) {
+        QRectF r = m_rubber->rect();
+        delete m_rubber;
+        m_rubber = nullptr;
+        if (r.width() < 40 || r.height() < 30)
+            r = QRectF(p - QPointF(kStateWidth / 2, kStateHeight / 2), QSizeF(kStateWidth, kStateHeight));
+        r = QRectF(QPointF(snapToGrid(r.left()), snapToGrid(r.top())),
+                   QSizeF(snapToGrid(r.width()), snapToGrid(r.height())));
+        const QString parent = containerAt(m_pressPos);
+        const QString id = m_doc->addState(QStringLiteral("STATE"), parent, r);
+        if (!id.isEmpty()) {
+            select({id});
+            emit renameRequested(id);
+        }
+    } else if (drag == Drag::Move && QLineF(m_pressPos, p).length() > 2) {
+        // Dropping a single state into another one makes it a child (and out of it, a sibling).
+        const Chart &c = m_doc->chart();
+        const QRectF r = m_doc->layout().nodes.value(m_dragNode);
+        const QString into = containerAt(r.center(), {m_dragNode});
+        const Node *n = c.node(m_dragNode);
+        if (n && m_selection.size() == 1 && into != n->parent)
+            m_doc->setParent(m_dragNode, into);
+    }
+    m_dragNode.clear();
+    QGraphicsScene::mouseReleaseEvent(e);
+}
+
+void ChartScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent *e)
+{
+    const QString node = nodeAt(e->scenePos());
+    if (!node.isEmpty() && m_doc->chart().node(node)->kind != NodeKind::Initial)
+        emit renameRequested(node);
+}
+
+void ChartScene::drawBackground(QPainter *p, const QRectF &rect)
+{
+    p->fillRect(rect, Qt::white);
+    if (!m_showGrid)
+        return;
+    p->setPen(QPen(QColor(232, 236, 242), 0));
+    const double step = kGridSize * 2;
+    for (double x = std::floor(rect.left() / step) * step; x < rect.right(); x += step)
+        p->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
+    for (double y = std::floor(rect.top() / step) * step; y < rect.bottom(); y += step)
+        p->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
+}
+
+} // namespace ks::editor

@@ -1,0 +1,9 @@
+# editor/ui/chart: the statechart diagram editor (ks::editor::ChartEditor), part of ks_editor_ui.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Svg)
+target_sources(ks_editor_ui PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/chart_editor.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/chart_editor.h
+  ${CMAKE_CURRENT_LIST_DIR}/chart_scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/chart_scene.h)
+target_include_directories(ks_editor_ui PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_link_libraries(ks_editor_ui PUBLIC ks::editor_model ks::codegen Qt6::Svg)
