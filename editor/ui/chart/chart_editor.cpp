@@ -305,6 +305,8 @@ void ChartEditor::buildUi()
     split->addWidget(right);
     split->setStretchFactor(1, 3);
     split->setStretchFactor(2, 2);
+    split->setSizes({110, 760, 460});
+    right->setSizes({300, 400});
     connect(m_codeView, &QPlainTextEdit::cursorPositionChanged, this, [this] {
         if (!m_refreshing && m_codeView->hasFocus())
             selectElementAtGeneratedLine(m_codeView->textCursor().blockNumber() + 1);

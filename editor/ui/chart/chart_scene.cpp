@@ -306,10 +306,10 @@ void ChartScene::rebuild()
         if (t.after_ms > 0)
             parts << QStringLiteral("after(%1 ms)").arg(t.after_ms);
         if (!t.guard.trimmed().isEmpty())
-            parts << QStringLiteral("[%1]").arg(shortText(t.guard, 48));
+            parts << QStringLiteral("[%1]").arg(shortText(t.guard, 36));
         QString label = parts.join(QLatin1Char(' '));
         if (!t.action.trimmed().isEmpty())
-            label += (label.isEmpty() ? QString() : QStringLiteral("\n")) + QStringLiteral("/ ") + shortText(t.action, 48);
+            label += (label.isEmpty() ? QString() : QStringLiteral("\n")) + QStringLiteral("/ ") + shortText(t.action, 30);
         e->label = label;
         const bool sEll = s->kind != NodeKind::State, dEll = d->kind != NodeKind::State;
         if (t.source == t.target) {
@@ -346,8 +346,9 @@ void ChartScene::rebuild()
             p.lineTo(b);
             e->path = p;
             e->arrow = arrowHead(b, a);
-            const QPointF mid = (a + b) / 2;
-            e->labelPos = mid + l.labels.value(t.id) + off * 2.5;
+            // Opposite transitions put their labels nearer their own source, on their own side.
+            const QPointF mid = reverse ? a + (b - a) * 0.4 : (a + b) / 2;
+            e->labelPos = mid + l.labels.value(t.id) + off * 3.0;
             const QPointF u = (b - a) / std::max(1.0, std::hypot((b - a).x(), (b - a).y()));
             e->priorityPos = a + u * 16 + QPointF(-u.y(), u.x()) * 9;
         }
