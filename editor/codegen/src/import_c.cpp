@@ -501,6 +501,23 @@ private:
         return t.id;
     }
 
+    // Walks an if / else-if chain: onBranch for each `if`, onElse for a final plain `else`.
+    template <class Branch, class Else>
+    static void walkChain(const Stmt &top, Branch onBranch, Else onElse)
+    {
+        for (const Stmt *cur = &top; cur;) {
+            onBranch(*cur);
+            if (cur->body.size() < 2)
+                break;
+            const Stmt *els = cur->body[1].get();
+            if (els->kind != Stmt::If) {
+                onElse(*els);
+                break;
+            }
+            cur = els;
+        }
+    }
+
     // Flattens a block (or single statement) into its statements.
     static std::vector<const Stmt *> flat(const Stmt &s)
     {
@@ -562,19 +579,9 @@ private:
         std::vector<const Stmt *> loose;
         for (const Stmt *s : stmts) {
             if (s->kind == Stmt::If) {
-                const Stmt *cur = s;
-                while (cur) {
-                    readBody(src, flat(*cur->body[0]), cur->text, cur->line);
-                    if (cur->body.size() < 2)
-                        break;
-                    const Stmt *els = cur->body[1].get();
-                    if (els->kind == Stmt::If) {
-                        cur = els;
-                    } else {
-                        readBody(src, flat(*els), QString(), els->line);
-                        break;
-                    }
-                }
+                walkChain(
+                    *s, [&](const Stmt &b) { readBody(src, flat(*b.body[0]), b.text, b.line); },
+                    [&](const Stmt &els) { readBody(src, flat(els), QString(), els.line); });
             } else if (s->kind != Stmt::Break) {
                 loose.push_back(s);
             }
@@ -598,45 +605,41 @@ private:
     void readChain(const Stmt &top)
     {
         // Pass 1: a pause region decides which states form the running superstate.
-        for (const Stmt *c = &top; c; c = (c->body.size() > 1 && c->body[1]->kind == Stmt::If)
-                                              ? c->body[1].get() : nullptr) {
-            QStringList states, others;
-            splitCondition(c->text, states, others);
-            const auto body = flat(*c->body[0]);
-            if (!states.isEmpty() && !others.isEmpty() && body.size() == 1 &&
-                body[0]->kind == Stmt::Switch && body[0]->text == m_stateVar) {
-                preparePauseRegion(states, *body[0]);
-                break;
-            }
-        }
-        ensureNodes();
-        const Stmt *cur = &top;
-        while (cur) {
-            QStringList states, others;
-            splitCondition(cur->text, states, others);
-            const auto body = flat(*cur->body[0]);
-            if (!states.isEmpty() && others.isEmpty()) {
-                for (const auto &s : states) {
-                    ensureNodes();
-                    readStateBody(m_ids.value(s), body, cur->line);
+        bool found = false;
+        walkChain(
+            top,
+            [&](const Stmt &b) {
+                QStringList states, others;
+                splitCondition(b.text, states, others);
+                const auto body = flat(*b.body[0]);
+                if (!found && !states.isEmpty() && !others.isEmpty() && body.size() == 1 &&
+                    body[0]->kind == Stmt::Switch && body[0]->text == m_stateVar) {
+                    preparePauseRegion(states, *body[0]);
+                    found = true;
                 }
-            } else if (!states.isEmpty() && body.size() == 1 && body[0]->kind == Stmt::Switch &&
-                       body[0]->text == m_stateVar) {
-                readPauseRegion(states, others.join(QStringLiteral(" || ")), *body[0]);
-            } else {
-                unmapped(cur->line, QStringLiteral("transition branch `if (%1)` is not `%2 == STATE`")
-                                        .arg(cur->text.left(60), m_stateVar));
-            }
-            if (cur->body.size() < 2)
-                break;
-            const Stmt *els = cur->body[1].get();
-            if (els->kind == Stmt::If) {
-                cur = els;
-            } else {
-                unmapped(els->line, QStringLiteral("a final `else` in the transition section"));
-                break;
-            }
-        }
+            },
+            [](const Stmt &) {});
+        ensureNodes();
+        walkChain(
+            top,
+            [&](const Stmt &b) {
+                QStringList states, others;
+                splitCondition(b.text, states, others);
+                const auto body = flat(*b.body[0]);
+                if (!states.isEmpty() && others.isEmpty()) {
+                    for (const auto &st : states)
+                        readStateBody(m_ids.value(st), body, b.line);
+                } else if (!states.isEmpty() && body.size() == 1 && body[0]->kind == Stmt::Switch &&
+                           body[0]->text == m_stateVar) {
+                    readPauseRegion(states, others.join(QStringLiteral(" || ")), *body[0]);
+                } else {
+                    unmapped(b.line, QStringLiteral("transition branch `if (%1)` is not `%2 == STATE`")
+                                         .arg(b.text.left(60), m_stateVar));
+                }
+            },
+            [&](const Stmt &els) {
+                unmapped(els.line, QStringLiteral("a final `else` in the transition section"));
+            });
     }
 
     // Groups of a switch: labels then statements up to break.
