@@ -17,6 +17,7 @@ ks_set_warnings(ks_sim)
 # --- debug (issue 7): condition expressions, breakpoints, state probe, recording, why-not ---------
 target_sources(ks_sim PRIVATE
   src/debug/expr.cpp
+  src/debug/breakpoints.cpp
 )
 target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
 # --- end debug ------------------------------------------------------------------------------------

@@ -2,4 +2,5 @@
 ks_add_gtest(test_sim_debug
   SOURCES
     test_expr.cpp
+    test_breakpoints.cpp
   LIBS ks::sim)
