@@ -18,6 +18,7 @@ ks_set_warnings(ks_sim)
 target_sources(ks_sim PRIVATE
   src/debug/expr.cpp
   src/debug/breakpoints.cpp
+  src/debug/state_probe.cpp
 )
 target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
 # --- end debug ------------------------------------------------------------------------------------

@@ -1,5 +1,7 @@
-// fuzz_expr.cpp - libFuzzer target: compile any text as a condition, then evaluate it on a row.
+// fuzz_expr.cpp - libFuzzer target: any text as a condition (compiled, evaluated) and as C source
+// for the state probe's enum and declaration scanner.
 #include "ks/sim/debug/expr.h"
+#include "ks/sim/debug/state_probe.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -31,6 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const double values[] = {static_cast<double>(row.netAngle), 0.5};
 
     const std::string_view text(reinterpret_cast<const char *>(data), size);
+    Diagnostics diagnostics;
+    (void)parseEnums(text, "fuzz.c", &diagnostics);
+    (void)findDeclaration(text, "state");
     ExprError error;
     const auto expr = Expr::compile(text, options, &error);
     if (!expr) {

@@ -3,4 +3,6 @@ ks_add_gtest(test_sim_debug
   SOURCES
     test_expr.cpp
     test_breakpoints.cpp
+    test_state_probe.cpp
+    controller_fixture.cpp
   LIBS ks::sim)
