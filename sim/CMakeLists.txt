@@ -19,6 +19,8 @@ target_sources(ks_sim PRIVATE
   src/debug/expr.cpp
   src/debug/breakpoints.cpp
   src/debug/state_probe.cpp
+  src/debug/recording.cpp
+  src/debug/recording_sim.cpp
 )
 target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
 # --- end debug ------------------------------------------------------------------------------------

@@ -4,5 +4,7 @@ ks_add_gtest(test_sim_debug
     test_expr.cpp
     test_breakpoints.cpp
     test_state_probe.cpp
+    test_recording.cpp
     controller_fixture.cpp
+    fake_kobuki.cpp
   LIBS ks::sim)

@@ -1,0 +1,104 @@
+// ks/sim/debug/recording.h - a run as snapshot + input log; deterministic rewind and "continue from here".
+//
+// design.md lesson 8: with a fixed seed the same world, config and inputs give the same rows bit
+// for bit, so rewinding to tick k re-simulates ticks 0..k from the start instead of storing states.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include "ks/loop.h"
+}
+#include "ks/sim/debug_draw.h"   // simulation.h uses DebugDraw (include kept before it)
+#include "ks/sim/simulation.h"
+#include "ks/sim/trace.h"
+#include "ks/sim/world.h"
+
+namespace ks::sim::debug {
+
+/** A button change applied before the controller call of row `tick` (that row is the first to see it). */
+struct InputEvent {
+    uint32_t tick = 0;
+    int button = 0;          ///< 0 = B0 (Play), 1 = B1, 2 = B2
+    bool down = true;
+    bool operator==(const InputEvent &) const = default;
+};
+
+/** Everything needed to reproduce a run: the initial snapshot and the inputs, in tick order. */
+struct Recording {
+    int formatVersion = 1;
+    WorldDef world;
+    SimConfig config;        ///< profile, seed, physics step, noise, scripted presses
+    std::vector<InputEvent> inputs;
+
+    /** Adds a button change at `tick`, keeping inputs sorted (stable for equal ticks). */
+    void addInput(uint32_t tick, int button, bool down);
+    /** The inputs with tick <= lastTick. */
+    std::vector<InputEvent> inputsThrough(uint32_t lastTick) const;
+};
+
+/**
+ * What a replay steps: a simulator at tick 0 (SimulationSource in-process, or a worker-backed
+ * source). Buttons set before tick() apply to the row that tick() returns.
+ */
+class TickSource {
+public:
+    virtual ~TickSource() = default;
+    /** Runs one control tick and returns its row. */
+    virtual TraceRow tick() = 0;
+    /** Presses or releases a button from the next tick on. */
+    virtual void setButton(int button, bool down) = 0;
+};
+
+/**
+ * Runs `source` (fresh, at tick 0) with `recording`'s inputs for rows 0..lastTick; returns those
+ * rows. `source` is left after row lastTick, ready to continue.
+ */
+std::vector<TraceRow> replayThrough(const Recording &recording, uint32_t lastTick, TickSource &source);
+
+/** Result of continuing a run from some tick. */
+struct ContinueResult {
+    Recording recording;                 ///< original inputs through the tick + the new ones
+    std::vector<TraceRow> rows;          ///< rows 0..fromTick re-simulated, then the new rows
+};
+
+/**
+ * "Continue from here": replays rows 0..fromTick on `source` (fresh, at tick 0), calls `atSwitch`
+ * (e.g. to swap in the edited controller, see SimulationSource::setController), then runs
+ * `extraTicks` more with `newInputs` (their ticks are absolute and must be > fromTick; the
+ * recording's own inputs after fromTick are dropped, as the future is rewritten).
+ */
+ContinueResult continueFrom(const Recording &recording, uint32_t fromTick, TickSource &source,
+                            const std::function<void()> &atSwitch, uint32_t extraTicks,
+                            const std::vector<InputEvent> &newInputs = {});
+
+/**
+ * A Simulation in this process as a TickSource, with a controller that can be swapped between
+ * ticks (the course's controller signature has no context pointer, so the source routes calls
+ * through a per-thread trampoline set for the duration of each tick).
+ */
+class SimulationSource final : public TickSource {
+public:
+    SimulationSource(const Recording &recording, KsControllerFn controller);
+    ~SimulationSource() override;
+    SimulationSource(const SimulationSource &) = delete;
+    SimulationSource &operator=(const SimulationSource &) = delete;
+
+    TraceRow tick() override;
+    void setButton(int button, bool down) override;
+    /** Calls `controller` from the next tick on. */
+    void setController(KsControllerFn controller);
+    /** Forwards to Simulation::setStateProbe (e.g. StateProbe::readThunk). */
+    void setStateProbe(int32_t (*probe)(void *ctx), void *ctx);
+    Simulation &simulation();
+
+private:
+    std::unique_ptr<Simulation> m_sim;
+    KsControllerFn m_controller = nullptr;
+};
+
+} // namespace ks::sim::debug
