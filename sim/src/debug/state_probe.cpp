@@ -157,8 +157,8 @@ bool parseCInteger(const std::string &text, int64_t *value)
 class ValueEval {
 public:
     ValueEval(const std::vector<CToken> &toks, const std::map<std::string, int64_t> &known,
-              const std::map<std::string, std::string> &defines)
-        : m_toks(toks), m_known(known), m_defines(defines)
+              const std::map<std::string, std::string> &defines, int *budget)
+        : m_toks(toks), m_known(known), m_defines(defines), m_budget(budget)
     {
     }
 
@@ -179,7 +179,8 @@ private:
             int64_t rhs = 0;
             if (!term(&rhs, depth))
                 return false;
-            *value = plus ? *value + rhs : *value - rhs;
+            const auto a = static_cast<uint64_t>(*value), b = static_cast<uint64_t>(rhs);
+            *value = static_cast<int64_t>(plus ? a + b : a - b);   // wraps instead of UB
         }
         return true;
     }
@@ -192,7 +193,7 @@ private:
         if (t.text == "-") {
             if (!term(value, depth + 1))
                 return false;
-            *value = -*value;
+            *value = static_cast<int64_t>(0 - static_cast<uint64_t>(*value));
             return true;
         }
         if (t.text == "(") {
@@ -208,9 +209,10 @@ private:
                 *value = it->second;
                 return true;
             }
-            if (auto it = m_defines.find(t.text); it != m_defines.end() && depth < 8) {
+            // Macro expansion is bounded in depth and in total work (`#define A A+A` must not hang).
+            if (auto it = m_defines.find(t.text); it != m_defines.end() && depth < 8 && --*m_budget > 0) {
                 const Scanned sub = scan(it->second);
-                ValueEval inner(sub.tokens, m_known, m_defines);
+                ValueEval inner(sub.tokens, m_known, m_defines, m_budget);
                 return inner.run(value);
             }
         }
@@ -220,6 +222,7 @@ private:
     const std::vector<CToken> &m_toks;
     const std::map<std::string, int64_t> &m_known;
     const std::map<std::string, std::string> &m_defines;
+    int *m_budget;
     size_t m_pos = 0;
 };
 
@@ -290,7 +293,8 @@ std::vector<EnumDef> parseEnums(std::string_view source, const std::string &file
                     expr.push_back(t[k++]);
                 }
                 int64_t value = 0;
-                ValueEval eval(expr, known, s.defines);
+                int budget = 256;
+                ValueEval eval(expr, known, s.defines, &budget);
                 if (eval.run(&value)) {
                     v.value = value;
                 } else if (diagnostics) {
@@ -304,7 +308,7 @@ std::vector<EnumDef> parseEnums(std::string_view source, const std::string &file
                     diagnostics->push_back(d);
                 }
             }
-            next = v.value + 1;
+            next = static_cast<int64_t>(static_cast<uint64_t>(v.value) + 1);
             known[v.name] = v.value;
             def.values.push_back(std::move(v));
             if (k < t.size() && t[k].text == ",")

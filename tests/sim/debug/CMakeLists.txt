@@ -5,6 +5,7 @@ ks_add_gtest(test_sim_debug
     test_breakpoints.cpp
     test_state_probe.cpp
     test_recording.cpp
+    test_why_not.cpp
     controller_fixture.cpp
     fake_kobuki.cpp
   LIBS ks::sim)
