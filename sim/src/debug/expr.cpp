@@ -734,6 +734,8 @@ private:
 
     std::string suggest(std::string_view name) const
     {
+        if (name.size() > 80)
+            return {};   // no field is that long; spare the edit-distance work
         std::vector<std::string> candidates = builtinNames();
         for (const std::string &s : m_options.stateNames)
             if (!s.empty())

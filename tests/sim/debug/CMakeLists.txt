@@ -6,6 +6,7 @@ ks_add_gtest(test_sim_debug
     test_state_probe.cpp
     test_recording.cpp
     test_why_not.cpp
+    test_break_run.cpp
     controller_fixture.cpp
     fake_kobuki.cpp
   LIBS ks::sim)
