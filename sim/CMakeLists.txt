@@ -23,6 +23,7 @@ target_sources(ks_sim PRIVATE
   src/debug/recording_sim.cpp
   src/debug/why_not.cpp
   src/debug/break_run.cpp
+  src/debug/session.cpp
 )
 target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
 # --- end debug ------------------------------------------------------------------------------------

@@ -48,6 +48,14 @@ void SimulationSource::setController(KsControllerFn controller) { m_controller =
 
 void SimulationSource::setStateProbe(int32_t (*probe)(void *ctx), void *ctx) { m_sim->setStateProbe(probe, ctx); }
 
+void SimulationSource::readVariables(std::vector<double> *values)
+{
+    if (m_reader)
+        m_reader(values);
+    else
+        values->clear();
+}
+
 Simulation &SimulationSource::simulation() { return *m_sim; }
 
 } // namespace ks::sim::debug

@@ -8,6 +8,7 @@ ks_add_gtest(test_sim_debug
     test_why_not.cpp
     test_break_run.cpp
     test_scenario.cpp
+    test_session.cpp
     controller_fixture.cpp
     fake_kobuki.cpp
   LIBS ks::sim)

@@ -24,6 +24,14 @@ void FakeKobuki::setButton(int button, bool down)
         m_buttons[button] = down;
 }
 
+void FakeKobuki::readVariables(std::vector<double> *values)
+{
+    if (m_probe)
+        m_probe->readVariables(values);
+    else
+        values->clear();
+}
+
 TraceRow FakeKobuki::tick()
 {
     KobukiSensors_t s{};

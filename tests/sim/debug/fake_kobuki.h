@@ -15,6 +15,9 @@ public:
     explicit FakeKobuki(KsControllerFn controller, const ks::sim::debug::StateProbe *probe = nullptr);
     ks::sim::TraceRow tick() override;
     void setButton(int button, bool down) override;
+    void readVariables(std::vector<double> *values) override;
+    /** Reads state and variables through `probe` from the next tick on. */
+    void setProbe(const ks::sim::debug::StateProbe *probe) { m_probe = probe; }
     /** Calls `controller` from the next tick on. */
     void setController(KsControllerFn controller) { m_loop.controller = controller; }
 

@@ -52,6 +52,8 @@ public:
     virtual TraceRow tick() = 0;
     /** Presses or releases a button from the next tick on. */
     virtual void setButton(int button, bool down) = 0;
+    /** The controller's variables after the last tick (e.g. from a StateProbe); none by default. */
+    virtual void readVariables(std::vector<double> *values) { values->clear(); }
 };
 
 /**
@@ -94,11 +96,15 @@ public:
     void setController(KsControllerFn controller);
     /** Forwards to Simulation::setStateProbe (e.g. StateProbe::readThunk). */
     void setStateProbe(int32_t (*probe)(void *ctx), void *ctx);
+    /** How readVariables() gets the controller's variables (e.g. StateProbe::readVariables). */
+    void setVariableReader(std::function<void(std::vector<double> *)> reader) { m_reader = std::move(reader); }
+    void readVariables(std::vector<double> *values) override;
     Simulation &simulation();
 
 private:
     std::unique_ptr<Simulation> m_sim;
     KsControllerFn m_controller = nullptr;
+    std::function<void(std::vector<double> *)> m_reader;
 };
 
 } // namespace ks::sim::debug
