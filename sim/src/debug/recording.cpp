@@ -50,11 +50,12 @@ std::vector<TraceRow> replayThrough(const Recording &recording, uint32_t lastTic
 
 ContinueResult continueFrom(const Recording &recording, uint32_t fromTick, TickSource &source,
                             const std::function<void()> &atSwitch, uint32_t extraTicks,
-                            const std::vector<InputEvent> &newInputs)
+                            const std::vector<InputEvent> &newInputs, LaterInputs later)
 {
     ContinueResult result;
     result.recording = recording;
-    result.recording.inputs = recording.inputsThrough(fromTick);
+    if (later == LaterInputs::Drop)
+        result.recording.inputs = recording.inputsThrough(fromTick);
     for (const InputEvent &e : newInputs)
         if (e.tick > fromTick)   // the past cannot change
             result.recording.addInput(e.tick, e.button, e.down);

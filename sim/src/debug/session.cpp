@@ -42,11 +42,13 @@ std::vector<BreakHit> DebugSession::run(uint32_t maxTicks)
 
 std::vector<BreakHit> DebugSession::step() { return tickOnce(); }
 
-bool DebugSession::rewindTo(uint32_t tick, const std::function<void(TickSource &)> &atSwitch)
+bool DebugSession::rewindTo(uint32_t tick, const std::function<void(TickSource &)> &atSwitch,
+                            LaterInputs later)
 {
     if (tick >= nextTick())
         return false;
-    m_recording.inputs = m_recording.inputsThrough(tick);
+    if (later == LaterInputs::Drop)
+        m_recording.inputs = m_recording.inputsThrough(tick);
     m_source = m_factory(m_recording);
     m_rows = replayThrough(m_recording, tick, *m_source);
     m_previousValues.clear();

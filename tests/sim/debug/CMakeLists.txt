@@ -9,6 +9,7 @@ ks_add_gtest(test_sim_debug
     test_break_run.cpp
     test_scenario.cpp
     test_session.cpp
+    test_recording_sim.cpp
     controller_fixture.cpp
     fake_kobuki.cpp
   LIBS ks::sim)

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <unistd.h>
 
@@ -40,6 +41,16 @@ std::string templateSourcePath() { return std::string(KS_TEST_SOURCE_DIR) + "/re
 
 std::string buildModule(const std::string &sourcePath, const std::string &flags, std::string *log)
 {
+    // Same text and flags: reuse the earlier build (each load still gets fresh statics).
+    static std::map<std::string, std::string> built;
+    std::ifstream source(sourcePath);
+    std::ostringstream content;
+    content << source.rdbuf();
+    const std::string key = flags + '\n' + content.str();
+    if (auto it = built.find(key); it != built.end()) {
+        *log = "(cached build of " + sourcePath + ")";
+        return it->second;
+    }
     static int counter = 0;
     const std::string out = (tempDir() / ("controller" + std::to_string(++counter) + ".so")).string();
     const char *cc = std::getenv("KS_CC");
@@ -52,7 +63,10 @@ std::string buildModule(const std::string &sourcePath, const std::string &flags,
     std::ostringstream text;
     text << in.rdbuf();
     *log = command + "\n" + text.str();
-    return rc == 0 ? out : std::string();
+    if (rc != 0)
+        return {};
+    built[key] = out;
+    return out;
 }
 
 std::string writeSource(const std::string &name, const std::string &text)

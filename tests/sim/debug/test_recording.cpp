@@ -22,10 +22,7 @@ struct TemplateRun {
     explicit TemplateRun(const std::string &source = ks::test::templateSourcePath())
     {
         std::string log;
-        static std::map<std::string, std::string> built;   // one build per source per process
-        if (!built.count(source))
-            built[source] = ks::test::buildModule(source, "-O1", &log);
-        so = built[source];
+        so = ks::test::buildModule(source, "-O1", &log);
         EXPECT_FALSE(so.empty()) << log;
         std::string error;
         module = ControllerModule::load(so, &error);

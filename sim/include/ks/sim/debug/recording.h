@@ -20,7 +20,11 @@ extern "C" {
 
 namespace ks::sim::debug {
 
-/** A button change applied before the controller call of row `tick` (that row is the first to see it). */
+/**
+ * A button change applied just before the tick that produces row `tick`. (In Simulation the
+ * button is sampled into the 50 Hz packets during that tick, so the controller sees it from the
+ * next row on; what matters for replay is that it is applied at the same point every time.)
+ */
 struct InputEvent {
     uint32_t tick = 0;
     int button = 0;          ///< 0 = B0 (Play), 1 = B1, 2 = B2
@@ -43,7 +47,7 @@ struct Recording {
 
 /**
  * What a replay steps: a simulator at tick 0 (SimulationSource in-process, or a worker-backed
- * source). Buttons set before tick() apply to the row that tick() returns.
+ * source). Buttons set before tick() apply from that tick's physics on.
  */
 class TickSource {
 public:
@@ -62,6 +66,12 @@ public:
  */
 std::vector<TraceRow> replayThrough(const Recording &recording, uint32_t lastTick, TickSource &source);
 
+/** What happens to recorded inputs after the tick a run continues from. */
+enum class LaterInputs {
+    Keep,   ///< they replay at their ticks: unchanged code reproduces the original run exactly
+    Drop,   ///< the future is rewritten: only new inputs apply
+};
+
 /** Result of continuing a run from some tick. */
 struct ContinueResult {
     Recording recording;                 ///< original inputs through the tick + the new ones
@@ -71,12 +81,13 @@ struct ContinueResult {
 /**
  * "Continue from here": replays rows 0..fromTick on `source` (fresh, at tick 0), calls `atSwitch`
  * (e.g. to swap in the edited controller, see SimulationSource::setController), then runs
- * `extraTicks` more with `newInputs` (their ticks are absolute and must be > fromTick; the
- * recording's own inputs after fromTick are dropped, as the future is rewritten).
+ * `extraTicks` more. The recording's inputs after fromTick are kept or dropped (`later`);
+ * `newInputs` are added (absolute ticks; those <= fromTick are ignored: the past cannot change).
  */
 ContinueResult continueFrom(const Recording &recording, uint32_t fromTick, TickSource &source,
                             const std::function<void()> &atSwitch, uint32_t extraTicks,
-                            const std::vector<InputEvent> &newInputs = {});
+                            const std::vector<InputEvent> &newInputs = {},
+                            LaterInputs later = LaterInputs::Keep);
 
 /**
  * A Simulation in this process as a TickSource, with a controller that can be swapped between

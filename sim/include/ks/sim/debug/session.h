@@ -43,10 +43,12 @@ public:
 
     /**
      * Rewinds to just after row `tick` (the timeline keeps rows 0..tick): re-simulates them from a
-     * fresh source, then calls `atSwitch` on that source (e.g. to swap in edited code). Inputs after
-     * `tick` are dropped: the future is rewritten. Returns false if tick >= nextTick().
+     * fresh source, then calls `atSwitch` on that source (e.g. to swap in edited code). Recorded
+     * inputs after `tick` replay when the session runs on (Keep), or are dropped (Drop).
+     * Returns false if tick >= nextTick().
      */
-    bool rewindTo(uint32_t tick, const std::function<void(TickSource &)> &atSwitch = {});
+    bool rewindTo(uint32_t tick, const std::function<void(TickSource &)> &atSwitch = {},
+                  LaterInputs later = LaterInputs::Keep);
 
     /** Uses `factory` for later rewinds (e.g. once the edited code is the new baseline). */
     void setSourceFactory(SourceFactory factory) { m_factory = std::move(factory); }
