@@ -13,6 +13,7 @@ ks_add_gtest(ks_sim_tests
     test_json.cpp
     test_world.cpp
     test_kinematics.cpp
+    test_loop.cpp
     test_sensors.cpp
     test_template.cpp
     test_trace.cpp
@@ -21,10 +22,7 @@ ks_add_gtest(ks_sim_tests
   LIBS ks::sim)
 target_include_directories(ks_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
-# Sub-folders for other parts of ks::sim (debug, ...), each with its own CMakeLists.txt.
-file(GLOB ks_sim_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(sub ${ks_sim_test_dirs})
-  if(IS_DIRECTORY ${sub} AND EXISTS ${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
-endforeach()
+# Student code isolation (its own sub-folder, owned by the isolation part).
+add_subdirectory(isolation)
+# The debugger core (its own sub-folder, owned by the debug part).
+add_subdirectory(debug)
