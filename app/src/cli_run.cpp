@@ -2,12 +2,16 @@
 #include "cli.h"
 #include "cli_args.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "ks/sim/debug/break_run.h"
+#include "ks/sim/debug/state_probe.h"
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/world.h"
 
@@ -130,8 +134,14 @@ int cmdRun(const Args &args)
         "(unless the world scripts its own presses); the cybersim profile presses it by itself,\n"
         "as CyberSim did. Any --press replaces these defaults.\n"
         "\n"
-        "Exit codes: 0 completed, 3 abnormal termination of the controller, 2 bad input or usage\n"
-        "(compile errors are printed as file:line:column: error: ...).");
+        "With --break EXPR (a C condition over sensors.<field>, netDistance, netAngle, accelAxes.x,\n"
+        "t, tick, state, ... e.g. 'sensors.bumps_wheelDrops.bumpLeft && netAngle < -45'), prints\n"
+        "the first tick where EXPR holds with its time, state and every sensor, instead of the\n"
+        "summary (see docs/debugging.md).\n"
+        "\n"
+        "Exit codes: 0 completed (with --break: EXPR held), 3 abnormal termination of the\n"
+        "controller, 4 --break EXPR never held, 2 bad input or usage (compile errors are\n"
+        "printed as file:line:column: error: ...).");
     p.positional("CONTROLLER.c", "the controller source (its folder's other .c files are compiled too)", 0, 1);
     p.value("--world", "NAME|FILE", "bundled world name or world JSON file (default: empty)");
     p.value("--duration", "S", "simulated seconds (default: 60)");
@@ -140,6 +150,7 @@ int cmdRun(const Args &args)
     p.value("--seed", "N", "noise seed (default: 1)");
     p.value("--trace", "FILE.csv", "write one row per control tick to FILE.csv");
     p.value("--watchdog-ms", "MS", "CPU time one controller call may take (default: 10)");
+    p.value("--break", "EXPR", "stop at the first tick where the C condition EXPR holds (exit 4 if never)");
     p.flag("--json", "print one JSON object instead of the text summary");
     p.flag("--demo", "run the bundled template on the empty world for 30 s, B0 pressed at 1 s");
     if (!p.parse(args)) {
@@ -219,6 +230,26 @@ int cmdRun(const Args &args)
         spec.config.presses.push_back(PressDef{0, 1.0, 0.25});
     std::string error;
 
+    std::optional<debug::Expr> breakExpr;
+    debug::BreakReportOptions breakNames;
+    if (auto text = p.get("--break")) {
+        // State names (DRIVE, TURN) come from the controller's enum, as the debugger's probe names them.
+        std::ifstream in(controller);
+        std::ostringstream source;
+        source << in.rdbuf();
+        const auto enums = debug::parseEnums(source.str(), controller);
+        if (const debug::EnumDef *e = debug::stateEnum(enums, source.str(), controller, nullptr))
+            breakNames.stateNames = debug::denseNames(e->values);
+        debug::ExprOptions exprOptions;
+        exprOptions.stateNames = breakNames.stateNames;
+        debug::ExprError exprError;
+        breakExpr = debug::Expr::compile(*text, exprOptions, &exprError);
+        if (!breakExpr) {
+            std::cerr << "kobuki-studio run: --break '" << *text << "': " << exprError.message << '\n';
+            return kExitUsage;
+        }
+    }
+
     ControllerBuild build = buildController(controller);
     for (const auto &d : build.diagnostics) {
         if (!json || !build.ok)
@@ -240,6 +271,30 @@ int cmdRun(const Args &args)
             std::cerr << "kobuki-studio run: --trace '" << *trace << "': " << error << '\n';
             return kExitUsage;
         }
+    }
+
+    if (breakExpr) {
+        const debug::BreakStop stop = debug::runUntilBreak(*breakExpr, o.rows);
+        const debug::BreakReportOptions &names = breakNames;
+        const bool stateUnknown = std::all_of(o.rows.begin(), o.rows.end(),
+                                              [](const TraceRow &r) { return r.state < 0; });
+        if (stateUnknown && breakExpr->text().find("state") != std::string::npos)
+            std::cerr << "kobuki-studio run: note: the controller's state is not known in this run "
+                         "(state reads -1 on every tick)\n";
+        if (json) {
+            std::cout << "{\"controller\": " << jsonString(controller) << ", \"break\": "
+                      << jsonString(breakExpr->text()) << ", \"hit\": " << (stop.hit ? "true" : "false")
+                      << ", \"tick\": " << stop.row.tick << ", \"t_s\": " << num(stop.row.t_s, 3)
+                      << ", \"state\": " << jsonString(debug::stateName(stop.row.state, names.stateNames))
+                      << ", \"end\": " << jsonString(endName(o.end)) << "}\n";
+        } else {
+            std::cout << debug::formatBreakStop(stop, *breakExpr, names);
+            if (!stop.hit && o.end != RunEnd::Completed)
+                std::cout << "  ended             " << o.message << '\n';
+        }
+        if (stop.hit)
+            return kExitOk;
+        return o.end == RunEnd::Completed ? kExitBreakNotHit : kExitAbnormal;
     }
 
     const Summary s = summarize(o.rows);

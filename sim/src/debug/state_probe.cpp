@@ -367,6 +367,52 @@ std::optional<VariableDeclaration> findDeclaration(std::string_view source, std:
     return std::nullopt;
 }
 
+const EnumDef *stateEnum(const std::vector<EnumDef> &enums, std::string_view source,
+                         const std::string &file, Diagnostics *diagnostics)
+{
+    const auto decl = findDeclaration(source, "state");
+    if (decl) {
+        std::string type = decl->typeName;
+        if (type.starts_with("enum "))
+            type = type.substr(5);
+        for (const EnumDef &e : enums)
+            if (!type.empty() && (e.typeName == type || e.tag == type))
+                return &e;
+    }
+    if (enums.size() == 1)
+        return &enums.front();
+    for (const EnumDef &e : enums) {
+        std::string lower = e.typeName + " " + e.tag;
+        std::transform(lower.begin(), lower.end(), lower.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (lower.find("state") != std::string::npos)
+            return &e;
+    }
+    if (diagnostics) {
+        Diagnostic d;
+        d.severity = Severity::Warning;
+        d.file = file;
+        d.line = decl ? decl->line : 0;
+        d.message = "no enum found for the variable 'state'; states show as numbers";
+        d.hint = "declare the states as `typedef enum { INITIAL, ... } robotState_t;`";
+        diagnostics->push_back(d);
+    }
+    return nullptr;
+}
+
+std::vector<std::string> denseNames(const std::vector<EnumValue> &values)
+{
+    int64_t maxValue = -1;
+    for (const EnumValue &v : values)
+        if (v.value >= 0 && v.value < 4096)
+            maxValue = std::max(maxValue, v.value);
+    std::vector<std::string> names(static_cast<size_t>(maxValue + 1));
+    for (const EnumValue &v : values)
+        if (v.value >= 0 && v.value < 4096 && names[static_cast<size_t>(v.value)].empty())
+            names[static_cast<size_t>(v.value)] = v.name;
+    return names;
+}
+
 // ---------------------------------------------------------------------------------------------
 // ELF64 (little-endian), read without <elf.h> so the reader itself is portable.
 
@@ -713,47 +759,12 @@ std::optional<StateProbe> StateProbe::attachSource(std::string_view source, cons
         diagnostics->push_back(d);
     }
 
-    // Name the values from the state's enum: its declared type, else the only enum, else one called *state*.
+    // Name the values from the state's enum.
     const std::vector<EnumDef> enums = parseEnums(source, sourcePath, diagnostics);
-    const EnumDef *chosen = nullptr;
-    if (decl) {
-        std::string type = decl->typeName;
-        if (type.starts_with("enum "))
-            type = type.substr(5);
-        for (const EnumDef &e : enums)
-            if (!type.empty() && (e.typeName == type || e.tag == type))
-                chosen = &e;
-    }
-    if (!chosen && enums.size() == 1)
-        chosen = &enums.front();
-    if (!chosen) {
-        for (const EnumDef &e : enums) {
-            std::string lower = e.typeName + " " + e.tag;
-            std::transform(lower.begin(), lower.end(), lower.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            if (lower.find("state") != std::string::npos) {
-                chosen = &e;
-                break;
-            }
-        }
-    }
-    if (chosen) {
+    if (const EnumDef *chosen = stateEnum(enums, source, sourcePath, diagnostics)) {
         probe.m_enumType = chosen->typeName.empty() ? "enum " + chosen->tag : chosen->typeName;
         probe.m_values = chosen->values;
-        int64_t maxValue = -1;
-        for (const EnumValue &v : chosen->values)
-            if (v.value >= 0 && v.value < 4096)
-                maxValue = std::max(maxValue, v.value);
-        probe.m_names.assign(static_cast<size_t>(maxValue + 1), std::string());
-        for (const EnumValue &v : chosen->values)
-            if (v.value >= 0 && v.value < 4096 && probe.m_names[static_cast<size_t>(v.value)].empty())
-                probe.m_names[static_cast<size_t>(v.value)] = v.name;
-    } else {
-        Diagnostic d = error(sourcePath, decl ? decl->line : 0,
-                             "no enum found for the variable 'state'; states show as numbers");
-        d.severity = Severity::Warning;
-        d.hint = "declare the states as `typedef enum { INITIAL, ... } robotState_t;`";
-        diagnostics->push_back(d);
+        probe.m_names = denseNames(chosen->values);
     }
 
     // The controller's other statics and globals that the source declares with a basic type.

@@ -55,6 +55,16 @@ struct VariableDeclaration {
 /** The first declaration of variable `name` (`[static] T name [= ...];`), if any. */
 std::optional<VariableDeclaration> findDeclaration(std::string_view source, std::string_view name);
 
+/**
+ * The enum of the controller's `state` variable in `source`: the declared type of `state`, else the
+ * only enum, else one whose name contains "state"; nullptr when none (a Warning is added).
+ */
+const EnumDef *stateEnum(const std::vector<EnumDef> &enums, std::string_view source,
+                         const std::string &file, Diagnostics *diagnostics);
+
+/** Dense names by value of `values` (gaps empty; values outside 0..4095 are left out). */
+std::vector<std::string> denseNames(const std::vector<EnumValue> &values);
+
 /** One symbol of an ELF64 object file. */
 struct ElfSymbol {
     std::string name;            ///< as stored: "state", "state.0" (gcc's name for a function-static)
