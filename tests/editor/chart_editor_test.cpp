@@ -238,3 +238,18 @@ TEST_F(ChartEditorTest, ExportsPngAndSvg)
         editor->grab().save(QString::fromLocal8Bit(shot));
     }
 }
+
+TEST_F(ChartEditorTest, DraggingATransitionLabelMovesOnlyTheLabel)
+{
+    ChartDocument *doc = editor->document();
+    const QString a = stateNamed(QStringLiteral("PAUSE_WAIT_PRESS"));
+    const QString b = doc->addState(QStringLiteral("DRIVE"), QString(), {600, 40, 160, 60});
+    const QString t = doc->addTransition(a, b);
+    doc->setField(t, ChartField::Guard, QStringLiteral("sensors.buttons.B0"));
+    const QString code = editor->generatedCode().text;
+    const QPoint label = at(editor->scene()->anchorOf(t));
+    ASSERT_EQ(editor->scene()->elementAt(editor->scene()->anchorOf(t)), t);
+    drag(label, label + QPoint(0, 40));
+    EXPECT_NEAR(doc->layout().labels.value(t).y(), 40, 1) << "the label should follow the drag";
+    EXPECT_EQ(editor->generatedCode().text, code) << "moving a label must not change the C";
+}

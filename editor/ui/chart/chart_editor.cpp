@@ -251,6 +251,10 @@ void ChartEditor::buildUi()
         connect(a, &QAction::triggered, this, fn);
         return a;
     };
+    action(tr("Rename"), QKeySequence(Qt::Key_F2), [this] {
+        if (selectedIds().size() == 1)
+            startRename(selectedIds().first());
+    });
     action(tr("Delete"), QKeySequence::Delete, [this] { deleteSelection(); });
     action(tr("Copy"), QKeySequence::Copy, [this] { copySelection(); });
     action(tr("Paste"), QKeySequence::Paste, [this] { paste(); });

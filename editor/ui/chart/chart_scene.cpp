@@ -469,6 +469,18 @@ void ChartScene::mousePressEvent(QGraphicsSceneMouseEvent *e)
         sel = {hit};
     }
     select(sel);
+    if (m_doc->chart().transition(hit)) {
+        // Dragging a transition's label moves the label (layout only).
+        for (QGraphicsItem *it : items(e->scenePos()))
+            if (it->type() == kEdgeType && static_cast<EdgeItem *>(it)->id == hit &&
+                static_cast<EdgeItem *>(it)->labelRect().contains(e->scenePos())) {
+                m_drag = Drag::Label;
+                m_dragNode = hit;
+                m_startLabel = m_doc->layout().labels.value(hit);
+                m_dragId = m_doc->newDragId();
+            }
+        return;
+    }
     if (!m_doc->chart().node(hit))
         return;
     const QRectF r = m_doc->layout().nodes.value(hit);
@@ -512,6 +524,9 @@ void ChartScene::mouseMoveEvent(QGraphicsSceneMouseEvent *e)
         m_doc->setNodeRect(m_dragNode, r, m_dragId);
         break;
     }
+    case Drag::Label:
+        m_doc->setLabelOffset(m_dragNode, m_startLabel + p - m_pressPos, m_dragId);
+        break;
     case Drag::None:
         QGraphicsScene::mouseMoveEvent(e);
         break;

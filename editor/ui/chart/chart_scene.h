@@ -67,7 +67,7 @@ protected:
     void drawBackground(QPainter *p, const QRectF &rect) override;
 
 private:
-    enum class Drag { None, Move, Resize, Connect, Rubber, Create };
+    enum class Drag { None, Move, Resize, Connect, Rubber, Create, Label };
     void select(const QStringList &ids);
     QString containerAt(const QPointF &p, const QStringList &exclude = {}) const;
 
@@ -83,6 +83,7 @@ private:
     QPointF m_pressPos;
     QPointF m_startTopLeft;
     QString m_dragNode;
+    QPointF m_startLabel;
     int m_dragId = 0;
     QGraphicsLineItem *m_connectLine = nullptr;
     QGraphicsRectItem *m_rubber = nullptr;
