@@ -1,6 +1,7 @@
 // cli_run.cpp - 'kobuki-studio run': compile a controller, simulate it isolated, print a summary.
 #include "cli.h"
 #include "cli_args.h"
+#include "cli_controller.h"
 
 #include <algorithm>
 #include <cmath>
@@ -142,7 +143,7 @@ int cmdRun(const Args &args)
         "Exit codes: 0 completed (with --break: EXPR held), 3 abnormal termination of the\n"
         "controller, 4 --break EXPR never held, 2 bad input or usage (compile errors are\n"
         "printed as file:line:column: error: ...).");
-    p.positional("CONTROLLER.c", "the controller source (its folder's other .c files are compiled too)", 0, 1);
+    p.positional("CONTROLLER.c", "the controller source (its folder's other .c files are compiled too), or a statechart .scxml (generated first)", 0, 1);
     p.value("--world", "NAME|FILE", "bundled world name or world JSON file (default: empty)");
     p.value("--duration", "S", "simulated seconds (default: 60)");
     p.value("--press", "B0@S", "press button B0..B2 at S seconds, held 0.25 s", true);
@@ -229,6 +230,10 @@ int cmdRun(const Args &args)
     if (spec.config.presses.empty() && spec.config.profile == KS_PROFILE_ROBOT && world->presses.empty())
         spec.config.presses.push_back(PressDef{0, 1.0, 0.25});
     std::string error;
+    if (!controllerSourceFor(controller, spec.config.profile, &controller, &error)) {
+        std::cerr << error << '\n';
+        return kExitUsage;
+    }
 
     std::optional<debug::Expr> breakExpr;
     debug::BreakReportOptions breakNames;

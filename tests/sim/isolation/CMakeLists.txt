@@ -28,3 +28,17 @@ ks_cli_scenario(exit_fixture 3 "abnormal termination at t = [0-9.]+ s \\(the con
 ks_cli_scenario(bad_press 2 "--press 'B7@1'"
   run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --press B7@1)
 ks_cli_scenario(help 0 "Exit codes: 0 completed.*3 abnormal termination.*--profile robot.cybersim" run --help)
+
+# A statechart is accepted wherever a .c is: the bundled template chart drives exactly like template.c.
+foreach(profile robot cybersim)
+  add_test(NAME isolation.cli.chart_equals_c_${profile}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:kobuki-studio>
+                   -DA=${PROJECT_SOURCE_DIR}/resources/controllers/template.c
+                   -DB=${PROJECT_SOURCE_DIR}/resources/charts/template.scxml
+                   "-DOPTS=--duration 30 --world empty --profile ${profile}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_runs.cmake)
+  set_tests_properties(isolation.cli.chart_equals_c_${profile} PROPERTIES
+    ENVIRONMENT "KS_RESOURCES_DIR=${PROJECT_SOURCE_DIR}/resources")
+endforeach()
+ks_cli_scenario(missing_chart 2 "no-such-chart.scxml: error: no such statechart file"
+  run ${PROJECT_SOURCE_DIR}/resources/charts/no-such-chart.scxml)
