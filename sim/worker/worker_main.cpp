@@ -400,8 +400,10 @@ int main(int argc, char **argv)
             parent = std::strtol(argv[i + 1], nullptr, 10);
     }
     prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (parent > 0 && getppid() != parent)
-        return 2;   // the caller died before we set the death signal
+    // The caller died before the death signal was set. (A wrapper such as perf, valgrind or gdb
+    // may sit between us and the caller: only a caller that no longer exists counts.)
+    if (parent > 0 && getppid() != parent && kill(pid_t(parent), 0) != 0)
+        return 2;
 
     struct stat st{};
     if (fstat(kShmFd, &st) != 0 || size_t(st.st_size) < sizeof(ShmHeader)) {

@@ -104,16 +104,18 @@ Factor isolatedFactor(const ControllerBuild &b, const RunSpec &spec, int n, RunO
 Factor inProcessFactor(const ControllerBuild &b, const std::string &world, double duration_s, int n)
 {
     Factor best;
-    void *m = dlopen(b.modulePath.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!m)
-        return best;
-    auto fn = reinterpret_cast<KsControllerFn>(dlsym(m, "KobukiNavigationStatechart"));
     Diagnostics d;
     auto w = loadWorld(world, d);
-    for (int i = 0; i < n && fn && w; ++i) {
+    for (int i = 0; i < n && w; ++i) {
+        // A fresh copy of the module per run, so the controller's static state starts anew.
+        const fs::path copy = fs::path(b.buildDir) / ("inprocess" + std::to_string(i) + ".so");
+        fs::copy_file(b.modulePath, copy, fs::copy_options::overwrite_existing);
+        void *m = dlopen(copy.c_str(), RTLD_NOW | RTLD_LOCAL);
+        auto fn = m ? reinterpret_cast<KsControllerFn>(dlsym(m, "KobukiNavigationStatechart")) : nullptr;
+        if (!fn)
+            return best;
         SimConfig cfg;
         cfg.presses = {PressDef{0, 1.0, 0.25}};
-        // Static state of the controller carries over between runs here; fine for a speed figure.
         Simulation sim(*w, cfg, fn);
         const double t0 = now_s(), c0 = processCpu_s();
         while (sim.time_s() < duration_s - 1e-9)
