@@ -71,6 +71,19 @@ std::string num(double v, int decimals)
     return buf;
 }
 
+const char *faultName(FaultKind f)
+{
+    switch (f) {
+    case FaultKind::None: return "none";
+    case FaultKind::Signal: return "signal";
+    case FaultKind::Exit: return "exit";
+    case FaultKind::Watchdog: return "watchdog";
+    case FaultKind::WallTimeout: return "wall-timeout";
+    case FaultKind::LoopFault: return "loop-fault";
+    }
+    return "none";
+}
+
 const char *endName(RunEnd e)
 {
     switch (e) {
@@ -259,8 +272,13 @@ int cmdRun(const Args &args)
           << ", \"yaw_deg\": " << num(pose.yaw_rad * 180.0 / kPi, 2) << "}"
           << ", \"distance_m\": " << num(s.distance_m, 4) << ", \"bumps\": " << s.bumps
           << ", \"cliffs\": " << s.cliffs << ", \"wheel_drops\": " << s.drops;
+        j << ", \"fault\": " << jsonString(faultName(o.fault));
+        if (o.signal)
+            j << ", \"signal\": " << o.signal;
+        if (o.fault == FaultKind::Exit)
+            j << ", \"exit_code\": " << o.exitCode;
         if (o.faultRow)
-            j << ", \"fault_tick\": " << o.faultRow->tick;
+            j << ", \"fault_tick\": " << o.faultRow->tick << ", \"fault_t_s\": " << num(o.faultRow->t_s, 3);
         j << ", \"console\": [";
         for (size_t i = 0; i < o.console.size(); ++i)
             j << (i ? ", " : "") << "{\"t_s\": " << num(o.console[i].t_s, 3)

@@ -459,6 +459,27 @@ TEST(Isolation, AnInteractiveRunReportsACrashAndAStuckControllerWithoutBlocking)
     discardBuild(b);
 }
 
+TEST(Isolation, ConcurrentIsolatedRunsAreIndependentAndDeterministic)
+{
+    ControllerBuild b = mustBuild(kSource / "tests/fixtures/controllers/bump_turn.c");
+    ASSERT_TRUE(b.ok);
+    RunSpec s = spec(30.0);
+    s.worldPath = (fs::path(resourcesDir()) / "worlds" / "obstacle-front.json").string();
+    RunOutcome outcomes[3];
+    std::vector<std::thread> threads;
+    for (auto &o : outcomes)
+        threads.emplace_back([&b, &s, &o] { o = runIsolated(b, s); });
+    for (auto &t : threads)
+        t.join();
+    discardBuild(b);
+    for (const auto &o : outcomes) {
+        ASSERT_EQ(o.end, RunEnd::Completed) << o.message;
+        EXPECT_EQ(o.rows.size(), 375u);
+        EXPECT_EQ(traceHash(o.rows), traceHash(outcomes[0].rows))
+            << "the same controller, world and seed must give the same trace in every worker";
+    }
+}
+
 TEST(Isolation, AMissingWorkerIsAClearErrorNotACrash)
 {
     ControllerBuild b = mustBuild(kSource / "resources/controllers/template.c");

@@ -101,6 +101,7 @@ struct RunOutcome {
  * RunSpec::wallTimeout_s. Never throws and never crashes for student faults: a crash, abort,
  * exit(), endless loop, stack overflow or loop fault ends as RunEnd::AbnormalTermination with
  * the course's message; a missing worker or an unloadable world is RunEnd::WorkerError.
+ * Thread-safe: several runs may go at once (each has its own worker and shared memory).
  */
 RunOutcome runIsolated(const ControllerBuild &build, const RunSpec &spec);
 
