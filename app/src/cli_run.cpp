@@ -238,7 +238,9 @@ int cmdRun(const Args &args)
             std::cerr << d.format() << '\n';
     }
     if (!build.ok) {
-        std::cerr << "kobuki-studio run: " << controller << " did not compile\n";
+        std::error_code ec;
+        if (fs::is_regular_file(controller, ec))
+            std::cerr << "kobuki-studio run: " << controller << " did not compile\n";
         discardBuild(build);
         return kExitUsage;
     }
