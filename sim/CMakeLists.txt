@@ -20,3 +20,17 @@ ks_set_warnings(ks_sim)
 
 add_subdirectory(src/isolation)
 add_subdirectory(worker)
+
+# --- debug (issue 7): condition expressions, breakpoints, state probe, recording, why-not ---------
+target_sources(ks_sim PRIVATE
+  src/debug/expr.cpp
+  src/debug/breakpoints.cpp
+  src/debug/state_probe.cpp
+  src/debug/recording.cpp
+  src/debug/recording_sim.cpp
+  src/debug/why_not.cpp
+  src/debug/break_run.cpp
+  src/debug/session.cpp
+)
+target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
+# --- end debug ------------------------------------------------------------------------------------
