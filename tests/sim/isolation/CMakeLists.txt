@@ -27,4 +27,4 @@ ks_cli_scenario(exit_fixture 3 "abnormal termination at t = [0-9.]+ s \\(the con
   run ${ks_faults}/exit.c --world obstacle-front --duration 10)
 ks_cli_scenario(bad_press 2 "--press 'B7@1'"
   run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --press B7@1)
-ks_cli_scenario(help 0 "Exit codes: 0 completed, 3 abnormal.*--profile robot.cybersim" run --help)
+ks_cli_scenario(help 0 "Exit codes: 0 completed.*3 abnormal termination.*--profile robot.cybersim" run --help)
