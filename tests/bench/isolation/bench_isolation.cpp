@@ -221,7 +221,7 @@ int main(int argc, char **argv)
     const double oneShot = oneShotTimerCost_us(200000);
     std::printf("  one-shot CLOCK_THREAD_CPUTIME_ID timer, arm + disarm per call: %.2f us per call\n",
                 oneShot);
-    std::printf("  used instead: a 1 ms monotonic sampling timer reading the thread CPU clock in its\n"
-                "  handler (no system call per controller call); cost = watchdog on vs off above\n");
+    std::printf("  used instead: a watchdog thread reading the main thread's CPU clock every 1 ms\n"
+                "  (no system call per controller call); its cost = watchdog on vs off above\n");
     return 0;
 }
