@@ -1,0 +1,7 @@
+# sim/src/grading: requirement monitors, suites, the grading engine and its reports (part of ks_sim).
+target_sources(ks_sim PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/monitor.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/monitors_requirements.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/monitors_performance.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/monitors_course.cpp
+)
