@@ -1,14 +1,178 @@
-// cli_grade.cpp - 'kobuki-studio grade' (placeholder until its issue lands).
+// cli_grade.cpp - 'kobuki-studio grade': one controller or a folder of submissions against a suite.
 #include "cli.h"
 
+#include <filesystem>
 #include <iostream>
+#include <mutex>
+
+#include "cli_args.h"
+#include "ks/sim/grade.h"
+#include "ks/sim/reports.h"
+#include "ks/sim/suite.h"
+
+namespace fs = std::filesystem;
 
 namespace ks::app {
+namespace {
 
-int cmdGrade(const Args &)
+bool writeReport(const std::optional<std::string> &path, const std::string &text, const char *what)
 {
-    std::cerr << "kobuki-studio grade: not yet available in this build (issue 4)\n";
-    return kExitUsage;
+    if (!path)
+        return true;
+    std::string error;
+    if (!ks::sim::writeTextFile(*path, text, &error)) {
+        std::cerr << "kobuki-studio grade: " << error << " (" << what << ")\n";
+        return false;
+    }
+    return true;
+}
+
+std::string batchJson(const std::vector<ks::sim::GradeReport> &reports)
+{
+    std::string out = "[\n";
+    for (size_t i = 0; i < reports.size(); ++i)
+        out += (i ? ",\n" : "") + ks::sim::toJson(reports[i]);
+    return out + "]\n";
+}
+
+} // namespace
+
+int cmdGrade(const Args &args)
+{
+    ArgParser p("grade");
+    p.description(
+        "Grades a controller against a requirement suite: compiles it once, runs every scenario x seed\n"
+        "in an isolated worker (in parallel), checks each requirement with its monitor and prints a\n"
+        "requirement x scenario table with the first failing moment and a hint for each failure.\n"
+        "Given a folder (or several), grades every submission in it - each sub-folder holds one\n"
+        "student's .c plus any .h/.c beside it - and writes a class CSV; a broken submission\n"
+        "never stops the batch.\n"
+        "\n"
+        "exit codes: 0 every requirement passed, 1 some requirement failed or was not exercised\n"
+        "(batch: for some student), 2 bad input or usage (a single controller that does not compile).");
+    p.positional("CONTROLLER.c|SUBMISSIONS_DIR...", "the controller to grade, or folders of submissions", 1, -1);
+    p.value("--suite", "NAME|FILE", "suite to grade against (default: navigation; see 'kobuki-studio list suites')");
+    p.value("--seeds", "N", "runs per scenario, overriding the suite's seed counts");
+    p.value("--jobs", "N", "parallel worker runs (default: the number of cores)");
+    p.value("--scenario", "NAME", "grade only this scenario", true);
+    p.value("--junit", "FILE", "write JUnit XML (one testcase per scenario x requirement)");
+    p.value("--gradescope", "FILE", "write Gradescope results.json (one test per requirement)");
+    p.value("--json", "FILE", "write every run and verdict as JSON");
+    p.value("--csv", "FILE", "batch: write the class CSV (one row per student, one column per requirement)");
+    p.flag("--quiet", "print only the score line (batch: one line per student)");
+    if (!p.parse(args)) {
+        std::cerr << "kobuki-studio grade: " << p.error() << "\n";
+        return kExitUsage;
+    }
+    if (p.helpRequested()) {
+        std::cout << p.help();
+        return kExitOk;
+    }
+    long long seeds = 0, jobs = 0;
+    if (!p.getInt("--seeds", seeds) || !p.getInt("--jobs", jobs)) {
+        std::cerr << "kobuki-studio grade: " << p.error() << "\n";
+        return kExitUsage;
+    }
+    if (seeds < 0 || seeds > 100 || jobs < 0 || jobs > 256) {
+        std::cerr << "kobuki-studio grade: --seeds must be 1..100 and --jobs 1..256\n";
+        return kExitUsage;
+    }
+    ks::sim::Diagnostics diags;
+    auto suite = ks::sim::resolveSuite(p.get("--suite").value_or("navigation"), diags);
+    if (!suite) {
+        for (const auto &d : diags)
+            std::cerr << d.format() << "\n";
+        return kExitUsage;
+    }
+    ks::sim::GradeOptions opts;
+    opts.seeds = int(seeds);
+    opts.jobs = int(jobs);
+    opts.onlyScenarios = p.all("--scenario");
+    for (const auto &name : opts.onlyScenarios) {
+        bool known = false;
+        for (const auto &sc : suite->scenarios)
+            known = known || sc.name == name;
+        if (!known) {
+            std::cerr << "kobuki-studio grade: suite '" << suite->name << "' has no scenario '" << name
+                      << "'\n";
+            return kExitUsage;
+        }
+    }
+    const bool quiet = p.has("--quiet");
+
+    std::error_code ec;
+    const auto &inputs = p.positionals();
+    const bool batch = inputs.size() > 1 || fs::is_directory(inputs[0], ec);
+    if (!batch) {
+        if (!fs::is_regular_file(inputs[0], ec)) {
+            std::cerr << "kobuki-studio grade: no such file '" << inputs[0] << "'\n";
+            return kExitUsage;
+        }
+        if (p.has("--csv")) {
+            std::cerr << "kobuki-studio grade: --csv needs a folder of submissions\n";
+            return kExitUsage;
+        }
+        ks::sim::GradeReport report = ks::sim::gradeSource(inputs[0], *suite, opts);
+        if (quiet)
+            std::cout << report.submission << ": " << report.score << " / " << report.maxScore << "\n";
+        else
+            std::cout << ks::sim::formatSummary(report);
+        bool ok = writeReport(p.get("--junit"), ks::sim::toJUnitXml({report}), "--junit");
+        ok = writeReport(p.get("--gradescope"), ks::sim::toGradescopeJson(report), "--gradescope") && ok;
+        ok = writeReport(p.get("--json"), ks::sim::toJson(report), "--json") && ok;
+        if (!ok || !report.compiled)
+            return kExitUsage;
+        return report.allPassed() ? kExitOk : kExitFailed;
+    }
+
+    if (p.has("--gradescope")) {
+        std::cerr << "kobuki-studio grade: --gradescope grades one controller, not a folder\n";
+        return kExitUsage;
+    }
+    std::vector<ks::sim::Submission> subs;
+    for (const auto &dir : inputs) {
+        if (!fs::is_directory(dir, ec)) {
+            std::cerr << "kobuki-studio grade: '" << dir << "' is not a folder of submissions\n";
+            return kExitUsage;
+        }
+        for (auto &s : ks::sim::findSubmissions(dir))
+            subs.push_back(std::move(s));
+    }
+    if (subs.empty()) {
+        std::cerr << "kobuki-studio grade: no submissions found in " << inputs[0] << "\n";
+        return kExitUsage;
+    }
+    std::mutex printMutex;
+    auto reports = ks::sim::gradeBatch(subs, *suite, opts, [&](const ks::sim::GradeReport &r) {
+        std::lock_guard<std::mutex> lock(printMutex);
+        std::cout << r.submission << ": ";
+        if (!r.compiled)
+            std::cout << (r.sourcePath.empty() ? "no submission" : "does not compile") << " - "
+                      << (r.diagnostics.empty() ? std::string() : r.diagnostics.front().format());
+        else
+            std::cout << r.score << " / " << r.maxScore << (r.allPassed() ? " (all passed)" : "");
+        std::cout << "\n";
+        if (!quiet && r.compiled && !r.allPassed()) {
+            for (const auto &req : r.requirements) {
+                if (req.verdict == ks::sim::Verdict::Fail && req.firstFailure)
+                    std::cout << "    " << req.id << " " << req.title << ": " << req.firstFailure->scenario
+                              << " seed " << req.firstFailure->seed << " at t = " << req.firstFailure->evidence.t_s
+                              << " s - " << req.firstFailure->evidence.hint << "\n";
+                else if (req.verdict == ks::sim::Verdict::NotExercised)
+                    std::cout << "    " << req.id << " " << req.title << ": not exercised\n";
+            }
+        }
+    });
+    bool ok = writeReport(p.get("--csv"), ks::sim::toClassCsv(reports, *suite), "--csv");
+    ok = writeReport(p.get("--junit"), ks::sim::toJUnitXml(reports), "--junit") && ok;
+    ok = writeReport(p.get("--json"), batchJson(reports), "--json") && ok;
+    if (!ok)
+        return kExitUsage;
+    for (const auto &r : reports) {
+        if (!r.allPassed())
+            return kExitFailed;
+    }
+    return kExitOk;
 }
 
 } // namespace ks::app

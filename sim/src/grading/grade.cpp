@@ -1,0 +1,464 @@
+// grade.cpp - the grading engine: scenario worlds per seed, a pool of isolated runs, monitors, scores.
+#include "ks/sim/grade.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "monitor_support.h"
+
+namespace fs = std::filesystem;
+
+namespace ks::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int resolveJobs(int jobs)
+{
+    if (jobs > 0)
+        return jobs;
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw ? int(hw) : 2;
+}
+
+/** Calls fn(i) for i in [0, n) on `jobs` threads. */
+void parallelFor(size_t n, int jobs, const std::function<void(size_t)> &fn)
+{
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+        for (size_t i = next++; i < n; i = next++)
+            fn(i);
+    };
+    const size_t threads = std::min<size_t>(size_t(std::max(1, jobs)), n);
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < threads; ++t)
+        pool.emplace_back(worker);
+    worker();
+    for (auto &t : pool)
+        t.join();
+}
+
+/** A fresh private directory under the system temp dir. */
+std::string makeTempDir()
+{
+    std::string tmpl = (fs::temp_directory_path() / "ks-grade-XXXXXX").string();
+    if (!mkdtemp(tmpl.data()))
+        return {};
+    return tmpl;
+}
+
+std::string safeName(const std::string &s)
+{
+    std::string out;
+    for (char c : s)
+        out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+    return out.empty() ? "x" : out;
+}
+
+/** One scenario x seed of one submission, ready to run. */
+struct Job {
+    GradeReport *report = nullptr;
+    const ControllerBuild *build = nullptr;
+    const SuiteDef *suite = nullptr;
+    const ScenarioDef *scenario = nullptr;
+    WorldDef world;             ///< with the jittered start applied
+    uint64_t seed = 1;
+    RunSpec spec;
+    size_t slot = 0;            ///< index into report->runs
+};
+
+/** Writes the per-seed worlds and fills report->scenarios / runs slots; returns the jobs. */
+std::vector<Job> prepareJobs(GradeReport &report, const ControllerBuild &build, const SuiteDef &suite,
+                             const GradeOptions &options, const std::string &workDir)
+{
+    std::vector<Job> jobs;
+    for (const auto &sc : suite.scenarios) {
+        if (!options.onlyScenarios.empty() &&
+            std::find(options.onlyScenarios.begin(), options.onlyScenarios.end(), sc.name) ==
+                options.onlyScenarios.end())
+            continue;
+        ScenarioDef graded = sc;
+        if (options.seeds > 0)
+            graded.seeds = options.seeds;
+        report.scenarios.push_back(graded);
+    }
+    for (const auto &sc : report.scenarios) {
+        Diagnostics d;
+        auto world = scenarioWorld(suite, sc, d);
+        if (!world) {
+            for (auto &x : d)
+                report.diagnostics.push_back(x);
+            continue;
+        }
+        for (int s = 1; s <= sc.seeds; ++s) {
+            Job job;
+            job.report = &report;
+            job.build = &build;
+            job.suite = &suite;
+            job.scenario = &sc;
+            job.seed = uint64_t(s);
+            job.world = *world;
+            job.world.start = jitteredStart(sc, sc.start.value_or(world->start), job.seed);
+            if (sc.goal)
+                job.world.goal = sc.goal;
+            const std::string path =
+                (fs::path(workDir) / (safeName(sc.name) + "-seed" + std::to_string(s) + ".json")).string();
+            std::ofstream out(path, std::ios::binary);
+            out << worldToJson(job.world);
+            if (!out) {
+                report.diagnostics.push_back({Severity::Error, path, 0, 0, "", "cannot write the scenario world",
+                                              "check free space and permissions of the work directory"});
+                continue;
+            }
+            job.spec.worldPath = path;
+            job.spec.config.profile = sc.profile;
+            job.spec.config.seed = job.seed;
+            job.spec.config.presses = sc.presses;
+            job.spec.config.useWorldPresses = true;
+            job.spec.duration_s = sc.duration_s;
+            jobs.push_back(std::move(job));
+        }
+    }
+    report.runs.resize(jobs.size());
+    for (size_t i = 0; i < jobs.size(); ++i)
+        jobs[i].slot = i;
+    return jobs;
+}
+
+void executeJobs(std::vector<Job *> &jobs, int nJobs, const std::function<void(const RunRecord &)> &onRun)
+{
+    std::mutex mutex;
+    parallelFor(jobs.size(), nJobs, [&](size_t i) {
+        Job &job = *jobs[i];
+        const auto t0 = Clock::now();
+        RunOutcome outcome = runIsolated(*job.build, job.spec);
+        RunRecord rec = evaluateRun(*job.suite, *job.scenario, job.world, job.seed, outcome);
+        rec.wall_s = secondsSince(t0);
+        std::lock_guard<std::mutex> lock(mutex);
+        job.report->runs[job.slot] = std::move(rec);
+        if (onRun)
+            onRun(job.report->runs[job.slot]);
+    });
+}
+
+/** True when the C text defines (not just declares) the course's controller function. */
+bool definesController(const std::string &text)
+{
+    const std::string name = "KobukiNavigationStatechart";
+    for (size_t pos = text.find(name); pos != std::string::npos; pos = text.find(name, pos + 1)) {
+        const size_t end = pos + name.size();
+        if (pos > 0 && (std::isalnum(static_cast<unsigned char>(text[pos - 1])) || text[pos - 1] == '_'))
+            continue;
+        size_t i = end;
+        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
+            ++i;
+        if (i >= text.size() || text[i] != '(')
+            continue;
+        int depth = 0;
+        for (; i < text.size(); ++i) {
+            if (text[i] == '(')
+                ++depth;
+            else if (text[i] == ')' && --depth == 0)
+                break;
+        }
+        for (++i; i < text.size(); ++i) {
+            if (std::isspace(static_cast<unsigned char>(text[i])))
+                continue;
+            if (text.compare(i, 2, "/*") == 0) {
+                size_t close = text.find("*/", i + 2);
+                i = close == std::string::npos ? text.size() : close + 1;
+                continue;
+            }
+            if (text.compare(i, 2, "//") == 0) {
+                size_t nl = text.find('\n', i);
+                i = nl == std::string::npos ? text.size() : nl;
+                continue;
+            }
+            break;
+        }
+        if (i < text.size() && text[i] == '{')
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
+bool GradeReport::allPassed() const
+{
+    if (!compiled || requirements.empty())
+        return false;
+    for (const auto &r : requirements) {
+        if (r.verdict != Verdict::Pass)
+            return false;
+    }
+    for (const auto &run : runs) {
+        if (run.end == RunEnd::WorkerError)
+            return false;
+    }
+    return true;
+}
+
+std::vector<const RunRecord *> GradeReport::runsOf(const std::string &scenario) const
+{
+    std::vector<const RunRecord *> out;
+    for (const auto &r : runs) {
+        if (r.scenario == scenario)
+            out.push_back(&r);
+    }
+    return out;
+}
+
+RunRecord evaluateRun(const SuiteDef &suite, const ScenarioDef &scenario, const WorldDef &world,
+                      uint64_t seed, const RunOutcome &outcome)
+{
+    RunRecord rec;
+    rec.scenario = scenario.name;
+    rec.seed = seed;
+    rec.start = world.start;
+    rec.end = outcome.end;
+    rec.message = outcome.message;
+    rec.ticks = outcome.rows.size();
+    rec.endTime_s = outcome.rows.empty() ? outcome.endTime_s : outcome.rows.back().t_s;
+    if (outcome.end == RunEnd::WorkerError) {
+        for (const auto &id : scenario.monitors)
+            rec.results.push_back(MonitorResult{id, Verdict::NotExercised, true, std::nullopt,
+                                                "not judged: the worker failed (" + outcome.message + ")"});
+        return rec;
+    }
+    MonitorContext ctx;
+    ctx.world = &world;
+    ctx.goal = scenario.goal ? scenario.goal : world.goal;
+    ctx.controlPeriod_s = controlPeriod(scenario.profile);
+    ctx.duration_s = scenario.duration_s;
+    MonitorSet set;
+    for (const auto &id : scenario.monitors) {
+        std::string error;
+        // Contract: suites are validated against the registry when loaded.
+        set.add(id, suite.thresholdsFor(scenario, id), &error);
+    }
+    set.start(ctx);
+    for (const auto &row : outcome.rows)
+        set.observe(row);
+    RunEndInfo end;
+    end.t_s = rec.endTime_s;
+    end.abnormal = outcome.end == RunEnd::AbnormalTermination;
+    end.message = outcome.message;
+    set.finish(end);
+    rec.results = set.results();
+    return rec;
+}
+
+void summarize(const SuiteDef &suite, GradeReport &report)
+{
+    report.requirements.clear();
+    report.score = report.maxScore = 0.0;
+    for (const auto &info : monitorRegistry()) {
+        RequirementSummary sum;
+        sum.id = info.id;
+        sum.title = info.title;
+        bool counted = false;
+        for (const auto &sc : report.scenarios) {
+            if (std::find(sc.monitors.begin(), sc.monitors.end(), info.id) != sc.monitors.end())
+                counted = true;
+        }
+        if (!counted)
+            continue;
+        for (const auto &run : report.runs) {
+            for (const auto &r : run.results) {
+                if (r.id != info.id)
+                    continue;
+                if (r.verdict == Verdict::Pass) {
+                    ++sum.passed;
+                } else if (r.verdict == Verdict::Fail) {
+                    ++sum.failed;
+                    if (!sum.firstFailure)
+                        sum.firstFailure = FailureRef{run.scenario, run.seed, *r.failure};
+                } else {
+                    ++sum.notExercised;
+                }
+            }
+        }
+        sum.verdict = sum.failed ? Verdict::Fail : sum.passed ? Verdict::Pass : Verdict::NotExercised;
+        auto pit = suite.points.find(info.id);
+        sum.maxPoints = pit == suite.points.end() ? 0.0 : pit->second;
+        if (report.compiled && sum.passed + sum.failed > 0)
+            sum.points = sum.maxPoints * double(sum.passed) / double(sum.passed + sum.failed);
+        report.score += sum.points;
+        report.maxScore += sum.maxPoints;
+        report.requirements.push_back(std::move(sum));
+    }
+}
+
+GradeReport gradeBuild(const ControllerBuild &build, const SuiteDef &suite, const GradeOptions &options)
+{
+    const auto t0 = Clock::now();
+    GradeReport report;
+    report.sourcePath = build.sourcePath;
+    report.submission = fs::path(build.sourcePath).stem().string();
+    report.suiteName = suite.name;
+    report.compiled = build.ok;
+    report.diagnostics = build.diagnostics;
+    report.compilerOutput = build.compilerOutput;
+    report.compile_s = build.compileTime_s;
+    std::string workDir = options.workDir;
+    const bool ownDir = workDir.empty();
+    if (ownDir)
+        workDir = makeTempDir();
+    if (build.ok) {
+        auto jobs = prepareJobs(report, build, suite, options, workDir);
+        std::vector<Job *> ptrs;
+        for (auto &j : jobs)
+            ptrs.push_back(&j);
+        executeJobs(ptrs, resolveJobs(options.jobs), options.onRun);
+    } else {
+        for (const auto &sc : suite.scenarios)
+            report.scenarios.push_back(sc);
+    }
+    summarize(suite, report);
+    if (ownDir && !workDir.empty()) {
+        std::error_code ec;
+        fs::remove_all(workDir, ec);
+    }
+    report.wall_s = secondsSince(t0) + report.compile_s;
+    return report;
+}
+
+GradeReport gradeSource(const std::string &source, const SuiteDef &suite, const GradeOptions &options)
+{
+    ControllerBuild build = buildController(source, options.build);
+    return gradeBuild(build, suite, options);
+}
+
+std::vector<Submission> findSubmissions(const std::string &dir)
+{
+    std::vector<Submission> out;
+    std::error_code ec;
+    auto examine = [](const fs::path &folder, const std::string &name) {
+        Submission s;
+        s.name = name;
+        s.folder = folder.string();
+        std::vector<fs::path> cFiles, defining;
+        std::error_code e2;
+        for (const auto &f : fs::directory_iterator(folder, e2)) {
+            if (!f.is_regular_file(e2) || f.path().extension() != ".c")
+                continue;
+            cFiles.push_back(f.path());
+            std::ifstream in(f.path(), std::ios::binary);
+            std::ostringstream ss;
+            ss << in.rdbuf();
+            if (definesController(ss.str()))
+                defining.push_back(f.path());
+        }
+        std::sort(cFiles.begin(), cFiles.end());
+        if (defining.size() == 1) {
+            s.source = defining.front().string();
+        } else if (defining.size() > 1) {
+            s.problem = "more than one .c file defines KobukiNavigationStatechart (" +
+                        defining[0].filename().string() + ", " + defining[1].filename().string() + ")";
+        } else if (cFiles.size() == 1) {
+            s.source = cFiles.front().string();  // the compiler will say what is missing
+        } else {
+            s.problem = cFiles.empty() ? "no .c file in the folder"
+                                       : "no .c file defines KobukiNavigationStatechart";
+        }
+        return s;
+    };
+    std::vector<fs::path> folders;
+    bool hasC = false;
+    for (const auto &e : fs::directory_iterator(dir, ec)) {
+        if (e.is_directory(ec))
+            folders.push_back(e.path());
+        else if (e.path().extension() == ".c")
+            hasC = true;
+    }
+    if (folders.empty() && hasC) {
+        out.push_back(examine(fs::path(dir), fs::path(dir).filename().string()));
+        return out;
+    }
+    std::sort(folders.begin(), folders.end());
+    for (const auto &f : folders)
+        out.push_back(examine(f, f.filename().string()));
+    return out;
+}
+
+std::vector<GradeReport> gradeBatch(const std::vector<Submission> &submissions, const SuiteDef &suite,
+                                    const GradeOptions &options,
+                                    const std::function<void(const GradeReport &)> &onReport)
+{
+    const auto t0 = Clock::now();
+    const int nJobs = resolveJobs(options.jobs);
+    std::string workDir = options.workDir;
+    const bool ownDir = workDir.empty();
+    if (ownDir)
+        workDir = makeTempDir();
+    std::vector<ControllerBuild> builds(submissions.size());
+    std::vector<std::string> dirs(submissions.size());
+    for (size_t i = 0; i < submissions.size(); ++i) {
+        dirs[i] = (fs::path(workDir) / (std::to_string(i) + "-" + safeName(submissions[i].name))).string();
+        std::error_code ec;
+        fs::create_directories(fs::path(dirs[i]) / "build", ec);
+    }
+    // Compile every submission in the pool first.
+    parallelFor(submissions.size(), nJobs, [&](size_t i) {
+        if (submissions[i].source.empty())
+            return;
+        BuildOptions bo = options.build;
+        bo.buildDir = (fs::path(dirs[i]) / "build").string();
+        builds[i] = buildController(submissions[i].source, bo);
+    });
+    std::vector<GradeReport> reports(submissions.size());
+    std::vector<std::vector<Job>> jobs(submissions.size());
+    std::vector<Job *> all;
+    for (size_t i = 0; i < submissions.size(); ++i) {
+        GradeReport &rep = reports[i];
+        rep.submission = submissions[i].name;
+        rep.sourcePath = submissions[i].source;
+        rep.suiteName = suite.name;
+        if (submissions[i].source.empty()) {
+            rep.diagnostics.push_back({Severity::Error, submissions[i].folder, 0, 0, "", submissions[i].problem,
+                                       "put the student's kobukiNavigationStatechart.c in the folder"});
+            for (const auto &sc : suite.scenarios)
+                rep.scenarios.push_back(sc);
+            continue;
+        }
+        rep.compiled = builds[i].ok;
+        rep.diagnostics = builds[i].diagnostics;
+        rep.compilerOutput = builds[i].compilerOutput;
+        rep.compile_s = builds[i].compileTime_s;
+        if (!rep.compiled) {
+            for (const auto &sc : suite.scenarios)
+                rep.scenarios.push_back(sc);
+            continue;
+        }
+        jobs[i] = prepareJobs(rep, builds[i], suite, options, dirs[i]);
+        for (auto &j : jobs[i])
+            all.push_back(&j);
+    }
+    executeJobs(all, nJobs, options.onRun);
+    for (auto &rep : reports) {
+        summarize(suite, rep);
+        rep.wall_s = secondsSince(t0);
+        if (onReport)
+            onReport(rep);
+    }
+    if (ownDir && !workDir.empty()) {
+        std::error_code ec;
+        fs::remove_all(workDir, ec);
+    }
+    return reports;
+}
+
+} // namespace ks::sim
