@@ -1,2 +1,4 @@
 # tests/grading: monitors on synthetic traces, suites, reports, and the real grading path on fixtures.
 ks_add_gtest(test_grading_monitors SOURCES test_monitors.cpp LIBS ks::sim)
+ks_add_gtest(test_grading_suites SOURCES test_suites_reports.cpp LIBS ks::sim)
+target_include_directories(test_grading_suites PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

@@ -716,6 +716,6 @@ TEST(HillDownhill, FailsDrivingNoseDownForFiveSeconds)
     EXPECT_VERDICT(r, Verdict::Fail);
     EXPECT_EQ(r.failure->hint, "check accel X/Y signs");
     TraceBuilder ok(0.08);
-    ok.run(1.0, 0, 0).press().run(4.8, 100, 100, [](TraceRow &r) { r.pitch_rad = -3.0 * kDeg; }).run(1.0, -100, 100);
+    ok.run(1.0, 0, 0).press().run(4.8, 100, 100, [](TraceRow &row) { row.pitch_rad = -3.0 * kDeg; }).run(1.0, -100, 100);
     EXPECT_VERDICT(judge("H-downhill", ok.rows()), Verdict::Pass);
 }

@@ -4,4 +4,11 @@ target_sources(ks_sim PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/monitors_requirements.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/monitors_performance.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/monitors_course.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/suite.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/grade_report.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/reports.cpp
 )
+# The runner needs the isolated worker (buildController, runIsolated).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../isolation)
+  target_sources(ks_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/grade.cpp)
+endif()

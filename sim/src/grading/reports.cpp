@@ -410,7 +410,7 @@ std::string toClassCsv(const std::vector<GradeReport> &reports, const SuiteDef &
         for (const auto &id : ids) {
             auto it = std::find_if(rep.requirements.begin(), rep.requirements.end(),
                                    [&](const RequirementSummary &r) { return r.id == id; });
-            out << "," << (it == rep.requirements.end() ? std::string("0") : num(it->points, 2));
+            out << "," << num(it == rep.requirements.end() ? 0.0 : it->points, 2);
         }
         std::string note;
         if (!rep.compiled)

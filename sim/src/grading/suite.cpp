@@ -406,8 +406,8 @@ std::optional<WorldDef> scenarioWorld(const SuiteDef &suite, const ScenarioDef &
 {
     std::error_code ec;
     const bool looksLikePath = scenario.world.find('/') != std::string::npos ||
-                               scenario.world.size() > 5 &&
-                                   scenario.world.compare(scenario.world.size() - 5, 5, ".json") == 0;
+                               (scenario.world.size() > 5 &&
+                                scenario.world.compare(scenario.world.size() - 5, 5, ".json") == 0);
     if (looksLikePath && !suite.sourcePath.empty()) {
         fs::path p = fs::path(scenario.world);
         if (p.is_relative())
