@@ -2,3 +2,7 @@
 ks_add_gtest(test_grading_monitors SOURCES test_monitors.cpp LIBS ks::sim)
 ks_add_gtest(test_grading_suites SOURCES test_suites_reports.cpp LIBS ks::sim)
 target_include_directories(test_grading_suites PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+# The real grading path needs the isolated runner (sim/src/isolation).
+if(EXISTS ${PROJECT_SOURCE_DIR}/sim/src/isolation)
+  ks_add_gtest(test_grading_fixtures SOURCES test_fixtures.cpp LIBS ks::sim)
+endif()

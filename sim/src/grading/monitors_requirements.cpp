@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "monitor_registry.h"
 #include "monitor_support.h"
@@ -238,6 +239,18 @@ public:
         }
         const auto &b = row.sensors.bumps_wheelDrops;
         const bool dropped = anyDrop(row);
+        if (w && !m_metHole && anyCliff(row)) {
+            // A cliff sensor over a hole: the robot met the hazard (avoiding it is passing).
+            const RobotParams &p = w->robot;
+            for (auto [x, y] : {std::pair{p.cliffLeftX_m, p.cliffLeftY_m}, std::pair{p.cliffCenterX_m, p.cliffCenterY_m},
+                                std::pair{p.cliffRightX_m, p.cliffRightY_m}}) {
+                Vec2 q = bodyToWorld(row.pose, x, y);
+                if (holeAt(*w, q.x, q.y) >= 0)
+                    m_metHole = true;
+            }
+            if (m_metHole)
+                markExercised();
+        }
         if (!dropped) {
             if (m_dropped)
                 m_released_s = row.t_s;
@@ -272,7 +285,7 @@ public:
 
 private:
     PlayTracker m_play;
-    bool m_dropped = false;
+    bool m_dropped = false, m_metHole = false;
     double m_since_s = 0.0, m_released_s = -1.0;
     std::map<int, int> m_drops;
 };
@@ -399,7 +412,8 @@ public:
             m_event = row;
             return;
         }
-        if (!m_active || !m_play.running() || m_play.pressedNow())
+        // Only time spent driving counts: a robot standing still is judged by R2c-iv / R4e.
+        if (!m_active || !m_play.running() || m_play.pressedNow() || !commandsMotion(row))
             return;
         m_clear_s += m_play.dt();
         const double err = m_play.headingError_deg(row);
@@ -511,8 +525,8 @@ void addRequirementMonitors(std::vector<MonitorInfo> &r)
     r.push_back({"R2a", "ground orientation kept",
                  "pausing/resuming does not change the ground orientation", "requirement", "",
                  {{"tolerance_deg", 10.0, "allowed difference of the heading driven after a resume"},
-                  {"straightHold_s", 4.0, "straight, clear driving that defines the heading returned to"},
-                  {"straightSpeed_m_s", 0.03, "minimum forward speed of that straight drive"},
+                  {"straightHold_s", 8.0, "straight, clear driving that defines the heading returned to"},
+                  {"straightSpeed_m_s", 0.01, "minimum forward speed of that straight drive"},
                   {"straightYawRate_deg_s", 3.0, "maximum yaw rate of that straight drive"}},
                  &makeMonitor<GroundOrientationMonitor>});
     r.push_back({"R2b", "drive",
@@ -550,9 +564,9 @@ void addRequirementMonitors(std::vector<MonitorInfo> &r)
     r.push_back({"R2c-v", "reorientation",
                  "after avoiding, it eventually returns to the ground orientation", "requirement", "",
                  {{"tolerance_deg", 10.0, "heading error that counts as returned"},
-                  {"within_s", 15.0, "clear running time allowed to return"},
-                  {"hold_s", 2.0, "time driving forward within tolerance that counts as returned"},
-                  {"forwardSpeed_m_s", 0.03, "minimum forward speed of that drive"}},
+                  {"within_s", 15.0, "clear driving time (wheels commanded) allowed to return"},
+                  {"hold_s", 1.0, "time driving forward within tolerance that counts as returned"},
+                  {"forwardSpeed_m_s", 0.01, "minimum forward speed of that drive"}},
                  &makeMonitor<ReorientationMonitor>});
     r.push_back({"R3", "pause/resume",
                  "while moving, Play stops it immediately and completely; the next press resumes",

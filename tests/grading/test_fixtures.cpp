@@ -1,0 +1,97 @@
+// test_fixtures.cpp - the grader proven right: every fixture controller through the real grading
+// path (compile + isolated runs of the bundled suites), asserting every requirement's verdict.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "ks/sim/grade.h"
+#include "ks/sim/reports.h"
+#include "ks/sim/suite.h"
+
+using namespace ks::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kFixtures = std::string(KS_TEST_SOURCE_DIR) + "/tests/fixtures/controllers/grading/";
+
+/** What a fixture must do in a suite: the checks it fails and the ones never exercised; all others pass. */
+struct Expectation {
+    std::string fixture;                 ///< folder under tests/fixtures/controllers/grading, or "template"
+    std::string suite;
+    std::set<std::string> fail;
+    std::set<std::string> notExercised;
+};
+
+std::string sourceOf(const std::string &fixture)
+{
+    if (fixture == "template")
+        return std::string(KS_TEST_SOURCE_DIR) + "/resources/controllers/template.c";
+    return kFixtures + fixture + "/kobukiNavigationStatechart.c";
+}
+
+std::string formatTimeForTest(double t_s)
+{
+    return "t=" + std::to_string(t_s);
+}
+
+std::string describe(const GradeReport &r)
+{
+    std::string s;
+    for (const auto &q : r.requirements) {
+        s += "  " + q.id + " " + verdictName(q.verdict) + " (" + std::to_string(q.passed) + " pass, " +
+             std::to_string(q.failed) + " fail, " + std::to_string(q.notExercised) + " n/e)";
+        if (q.firstFailure)
+            s += " first: " + q.firstFailure->scenario + " seed " + std::to_string(q.firstFailure->seed) + " " +
+                 formatTimeForTest(q.firstFailure->evidence.t_s) + " " + q.firstFailure->evidence.detail;
+        s += "\n";
+    }
+    return s;
+}
+
+class FixtureVerdicts : public ::testing::TestWithParam<Expectation> {};
+
+} // namespace
+
+TEST_P(FixtureVerdicts, FailsExactlyTheRequirementsItBreaks)
+{
+    const Expectation &e = GetParam();
+    Diagnostics d;
+    auto suite = resolveSuite(e.suite, d);
+    ASSERT_TRUE(suite) << (d.empty() ? "" : d.front().format());
+    GradeOptions opts;
+    opts.jobs = 2;
+    GradeReport r = gradeSource(sourceOf(e.fixture), *suite, opts);
+    ASSERT_TRUE(r.compiled) << e.fixture << " did not compile: " << r.compilerOutput;
+    for (const auto &run : r.runs)
+        EXPECT_NE(run.end, RunEnd::WorkerError) << run.scenario << " seed " << run.seed << ": " << run.message;
+    for (const auto &q : r.requirements) {
+        Verdict want = e.fail.count(q.id)           ? Verdict::Fail
+                       : e.notExercised.count(q.id) ? Verdict::NotExercised
+                                                    : Verdict::Pass;
+        EXPECT_EQ(q.verdict, want) << e.fixture << " in suite " << e.suite << ": " << q.id << " should "
+                                   << verdictName(want) << " but did " << verdictName(q.verdict) << "\n"
+                                   << describe(r);
+    }
+    for (const auto &id : e.fail) {
+        bool known = false;
+        for (const auto &q : r.requirements)
+            known = known || q.id == id;
+        EXPECT_TRUE(known) << "the expectation names " << id << ", which the suite does not count";
+    }
+}
+
+// clang-format off
+INSTANTIATE_TEST_SUITE_P(Navigation, FixtureVerdicts, ::testing::Values(
+    Expectation{"reference", "navigation", {}, {}},
+    Expectation{"reference", "hill", {}, {}}
+), [](const auto &info) {
+    std::string n = info.param.fixture + "_" + info.param.suite;
+    for (char &c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
+    return n;
+});
+// clang-format on
