@@ -168,14 +168,14 @@ TraceBuilder pauseResume(double turn_deg, double straight_s)
 
 TEST(GroundOrientationR2a, PassesWhenTheRobotDrivesOnAtTheGroundOrientationAfterAResume)
 {
-    EXPECT_VERDICT(judge("R2a", pauseResume(0.0, 5.0).rows()), Verdict::Pass);
+    EXPECT_VERDICT(judge("R2a", pauseResume(0.0, 9.0).rows()), Verdict::Pass);
 }
 
 TEST(GroundOrientationR2a, FailsWhenTheResumedHeadingIsOffByMoreThanTenDegrees)
 {
-    auto r = judge("R2a", pauseResume(11.0, 5.0).rows());
+    auto r = judge("R2a", pauseResume(11.0, 9.0).rows());
     EXPECT_VERDICT(r, Verdict::Fail);
-    EXPECT_VERDICT(judge("R2a", pauseResume(9.0, 5.0).rows()), Verdict::Pass);
+    EXPECT_VERDICT(judge("R2a", pauseResume(9.0, 9.0).rows()), Verdict::Pass);
 }
 
 TEST(GroundOrientationR2a, IsNotExercisedWithoutAPauseOrWithoutALongStraightDrive)
@@ -183,7 +183,7 @@ TEST(GroundOrientationR2a, IsNotExercisedWithoutAPauseOrWithoutALongStraightDriv
     auto b = started();
     b.run(8.0, 150, 150);
     EXPECT_VERDICT(judge("R2a", b.rows()), Verdict::NotExercised);
-    EXPECT_VERDICT(judge("R2a", pauseResume(30.0, 3.5).rows()), Verdict::NotExercised);
+    EXPECT_VERDICT(judge("R2a", pauseResume(30.0, 7.5).rows()), Verdict::NotExercised);
 }
 
 // ---- R2b ---------------------------------------------------------------------------------------

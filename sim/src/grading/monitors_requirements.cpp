@@ -238,7 +238,19 @@ public:
             fail(row, hint, "the robot fell into the hole");
         }
         const auto &b = row.sensors.bumps_wheelDrops;
-        const bool dropped = anyDrop(row);
+        // A wheel over a floor edge (not a hole) is the cliff's business (R2c-i).
+        bool dropped = anyDrop(row);
+        if (dropped && w && !w->holes.empty()) {
+            const double half = 0.5 * w->robot.wheelBase_m;
+            bool overHole = holeAt(*w, row.pose.x_m, row.pose.y_m) >= 0;
+            for (double side : {half, -half}) {
+                Vec2 p = bodyToWorld(row.pose, 0.0, side);
+                overHole = overHole || holeAt(*w, p.x, p.y) >= 0;
+            }
+            dropped = overHole;
+        } else if (dropped && w && !w->floors.empty()) {
+            dropped = false;  // no holes in this world: every drop is at an edge
+        }
         if (w && !m_metHole && anyCliff(row)) {
             // A cliff sensor over a hole: the robot met the hazard (avoiding it is passing).
             const RobotParams &p = w->robot;
@@ -361,23 +373,22 @@ public:
             m_goalReached = true;
             return;
         }
-        if (m_play.pressedNow()) {
-            m_best_m = std::max(m_best_m, m_play.progress_m(row));
-            m_mark_m = m_best_m;
-            m_markRun_s = m_run_s;
+        // Progress = getting somewhere: minProgress_m away from where it was when it last made progress.
+        if (!m_haveAnchor || m_play.pressedNow()) {
+            m_anchor = row.pose;
+            m_anchorRun_s = m_run_s;
+            m_haveAnchor = true;
             return;
         }
         m_run_s += m_play.dt();
-        m_best_m = std::max(m_best_m, m_play.progress_m(row));
-        if (m_best_m >= m_mark_m + threshold("minProgress_m")) {
-            m_mark_m = m_best_m;
-            m_markRun_s = m_run_s;
-        } else if (m_run_s - m_markRun_s > threshold("noProgress_s")) {
+        if (std::hypot(row.pose.x_m - m_anchor.x_m, row.pose.y_m - m_anchor.y_m) >= threshold("minProgress_m")) {
+            m_anchor = row.pose;
+            m_anchorRun_s = m_run_s;
+        } else if (m_run_s - m_anchorRun_s > threshold("noProgress_s")) {
             markExercised();
             fail(row, "the robot is stuck: avoid the obstacles and keep making progress",
-                 "no progress of " + num(threshold("minProgress_m") * 100.0, 0) +
-                     " cm along the ground orientation for " + num(threshold("noProgress_s"), 0) +
-                     " s of running");
+                 "stayed within " + num(threshold("minProgress_m") * 100.0, 0) + " cm of (" + num(m_anchor.x_m, 2) +
+                     ", " + num(m_anchor.y_m, 2) + ") for " + num(threshold("noProgress_s"), 0) + " s of running");
         }
     }
     void finish(const RunEndInfo &end) override
@@ -391,7 +402,9 @@ private:
     std::vector<std::unique_ptr<Monitor>> m_parts;
     PlayTracker m_play;
     bool m_goalReached = false;
-    double m_best_m = -1e9, m_mark_m = -1e9, m_run_s = 0.0, m_markRun_s = 0.0;
+    bool m_haveAnchor = false;
+    Pose m_anchor;
+    double m_run_s = 0.0, m_anchorRun_s = 0.0;
 };
 
 // ---- R2c-v reorientation -----------------------------------------------------------------------
@@ -559,7 +572,7 @@ void addRequirementMonitors(std::vector<MonitorInfo> &r)
                  "avoidance holds when several obstacles come at once or in quick succession",
                  "requirement", "",
                  {{"noProgress_s", 20.0, "running time without progress that counts as stuck"},
-                  {"minProgress_m", 0.10, "gain along the ground orientation that counts as progress"}},
+                  {"minProgress_m", 0.25, "distance from where it last made progress that counts as progress"}},
                  &makeMonitor<RobustnessMonitor>});
     r.push_back({"R2c-v", "reorientation",
                  "after avoiding, it eventually returns to the ground orientation", "requirement", "",
