@@ -30,6 +30,19 @@ std::pair<int, std::string> sh(const std::string &cmd)
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+// True when readelf says: an ARM ELF file without a dynamic section (statically linked).
+bool isStaticArm(const std::string &path)
+{
+    if (std::string(KS_ARM_READELF).empty())
+        return false;
+    auto [hcode, header] = sh(std::string(KS_ARM_READELF) + " -h " + path);
+    auto [dcode, dynamic] = sh(std::string(KS_ARM_READELF) + " -d " + path);
+    const size_t machine = header.find("Machine:");
+    return hcode == 0 && machine != std::string::npos &&
+           header.find("ARM", machine) < header.find('\n', machine) &&
+           dynamic.find("There is no dynamic section") != std::string::npos;
+}
+
 std::string includes()
 {
     return std::string(" -I") + KS_NAV_INCLUDE_DIR + " -I" + KS_NAV_COMPAT_INCLUDE_DIR + " ";
@@ -65,14 +78,34 @@ TEST(navStudentCompile, CourseStyleControllerLinksForArmAndRuns)
                             " -o " + exe;
     auto [code, out] = sh(cmd);
     ASSERT_EQ(code, 0) << "the ARM link of a course-style controller failed:\n" << cmd << "\n" << out;
-    auto [fcode, info] = sh("file " + exe);
-    EXPECT_NE(info.find("ARM"), std::string::npos) << info;
-    EXPECT_NE(info.find("statically linked"), std::string::npos) << info;
+    EXPECT_TRUE(isStaticArm(exe)) << exe << " must be a static ARM executable";
     ASSERT_FALSE(std::string(KS_QEMU_ARM).empty()) << "qemu-arm was not found (install qemu-user)";
     auto [hcode, help] = sh(std::string(KS_QEMU_ARM) + " -cpu cortex-a9 " + exe + " --help");
     EXPECT_EQ(hcode, 0) << help;
     EXPECT_NE(help.find("Usage: kobuki-robot"), std::string::npos)
         << "the linked program must be the robot runtime around the student's function:\n" << help;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(navArmBuild, KobukiRobotIsAStaticArmv7SoftFloatBinary)
+{
+    ASSERT_FALSE(std::string(KS_ARM_ROBOT).empty())
+        << "the ARM kobuki-robot was not built (arm-linux-gnueabi-gcc missing at configure time)";
+    ASSERT_FALSE(std::string(KS_ARM_READELF).empty()) << "arm-linux-gnueabi-readelf not found";
+    auto [code, attrs] = sh(std::string(KS_ARM_READELF) + " -A " + KS_ARM_ROBOT);
+    ASSERT_EQ(code, 0) << attrs;
+    EXPECT_NE(attrs.find("Tag_CPU_arch: v7"), std::string::npos)
+        << "kobuki-robot must target ARMv7-A (the myRIO's Cortex-A9):\n" << attrs;
+    EXPECT_NE(attrs.find("Tag_FP_arch: VFPv3"), std::string::npos) << attrs;
+    EXPECT_EQ(attrs.find("Tag_ABI_VFP_args"), std::string::npos)
+        << "kobuki-robot must use the soft-float calling convention (softfp), as NI's libraries:\n"
+        << attrs;
+    EXPECT_TRUE(isStaticArm(KS_ARM_ROBOT))
+        << "kobuki-robot must be statically linked: a dynamic binary cannot start on NI Linux "
+           "RT's old glibc";
 }
 
 }  // namespace
