@@ -1,6 +1,7 @@
 // cli_grade.cpp - 'kobuki-studio grade': one controller or a folder of submissions against a suite.
 #include "cli.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -87,16 +88,23 @@ int cmdGrade(const Args &args)
     ks::sim::GradeOptions opts;
     opts.seeds = int(seeds);
     opts.jobs = int(jobs);
-    opts.onlyScenarios = p.all("--scenario");
-    for (const auto &name : opts.onlyScenarios) {
-        bool known = false;
-        for (const auto &sc : suite->scenarios)
-            known = known || sc.name == name;
-        if (!known) {
-            std::cerr << "kobuki-studio grade: suite '" << suite->name << "' has no scenario '" << name
-                      << "'\n";
-            return kExitUsage;
+    // --scenario narrows the suite itself, so scores, columns and reports describe what was graded.
+    if (p.has("--scenario")) {
+        std::vector<ks::sim::ScenarioDef> kept;
+        for (const auto &name : p.all("--scenario")) {
+            auto it = std::find_if(suite->scenarios.begin(), suite->scenarios.end(),
+                                   [&](const ks::sim::ScenarioDef &sc) { return sc.name == name; });
+            if (it == suite->scenarios.end()) {
+                std::cerr << "kobuki-studio grade: suite '" << suite->name << "' has no scenario '" << name
+                          << "' (it has:";
+                for (const auto &sc : suite->scenarios)
+                    std::cerr << " " << sc.name;
+                std::cerr << ")\n";
+                return kExitUsage;
+            }
+            kept.push_back(*it);
         }
+        suite->scenarios = kept;
     }
     const bool quiet = p.has("--quiet");
 

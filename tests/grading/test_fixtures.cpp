@@ -83,12 +83,48 @@ TEST_P(FixtureVerdicts, FailsExactlyTheRequirementsItBreaks)
     }
 }
 
+// Each faulty fixture fails the requirement it breaks. Where a requirement's definition includes
+// another (R2c-iv counts R2c-i..iii failures in multi-obstacle scenarios) or the fault has an
+// unavoidable consequence, the extra verdicts are listed and explained in docs/grading.md.
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Navigation, FixtureVerdicts, ::testing::Values(
     Expectation{"reference", "navigation", {}, {}},
-    Expectation{"reference", "hill", {}, {}}
-), [](const auto &info) {
-    std::string n = info.param.fixture + "_" + info.param.suite;
+    Expectation{"template", "navigation",
+                {"R2b", "R2c-iii", "R2c-v", "R4e", "P-goal", "P-end-angle", "P-circling"},
+                {"R2a", "R2c-i", "R2c-ii", "R2c-iv"}},
+    Expectation{"moves-before-play", "navigation", {"R1"}, {}},
+    Expectation{"ignores-pause", "navigation", {"R3"}, {}},
+    Expectation{"resumes-wrong", "navigation", {"R2a"}, {}},
+    Expectation{"drives-off-cliffs", "navigation", {"R2c-i", "R2c-iv"}, {}},
+    // Simulator limitation (docs/grading.md): a dropped wheel keeps 30 % traction, so the robot
+    // yaws out of any hole its cliff sensors miss and then sees it: ignoring drops goes unpunished.
+    Expectation{"ignores-wheel-drops", "navigation", {}, {}},
+    Expectation{"pushes-into-obstacles", "navigation", {"R2c-iii", "R2c-iv"}, {}},
+    Expectation{"spins-360", "navigation", {"R4a"}, {}},
+    Expectation{"chatters", "navigation", {"R4b"}, {}},
+    Expectation{"crashes", "navigation", {"R4c"}, {}},
+    Expectation{"hugs-wall", "navigation", {"R4d", "P-rebump"}, {"P-circling"}},
+    Expectation{"never-reorients", "navigation", {"R2c-v", "P-end-angle", "R2a", "R4e", "P-goal"}, {}},
+    Expectation{"stalls-in-corner", "navigation", {"R2c-iv"}, {}},
+    Expectation{"too-slow", "navigation", {"R4e", "P-goal"}, {}}
+), [](const auto &param) {
+    std::string n = param.param.fixture;
+    for (char &c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
+    return n;
+});
+
+INSTANTIATE_TEST_SUITE_P(Hill, FixtureVerdicts, ::testing::Values(
+    Expectation{"reference", "hill", {}, {}},
+    Expectation{"template", "hill", {"H-top"}, {"H-uphill"}},
+    Expectation{"moves-before-play", "hill", {"R1"}, {}},
+    Expectation{"drives-off-cliffs", "hill", {"R2c-i"}, {}},
+    Expectation{"spins-360", "hill", {"R4a"}, {}},
+    Expectation{"crashes", "hill", {"R4c"}, {}},
+    Expectation{"too-slow", "hill", {"H-top"}, {"R2c-i"}}
+), [](const auto &param) {
+    std::string n = param.param.fixture;
     for (char &c : n)
         if (!std::isalnum(static_cast<unsigned char>(c)))
             c = '_';

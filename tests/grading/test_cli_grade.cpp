@@ -1,0 +1,175 @@
+// test_cli_grade.cpp - 'kobuki-studio grade' end to end through the real binary: exit codes,
+// the summary, report files (JUnit, Gradescope) and the batch mode's class CSV.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "json.h"
+#include "xml_check.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBin = std::string(KS_TEST_BINARY_DIR) + "/bin/kobuki-studio";
+const std::string kSrc = KS_TEST_SOURCE_DIR;
+const std::string kRef = kSrc + "/tests/fixtures/controllers/grading/reference/kobukiNavigationStatechart.c";
+
+struct Result {
+    int exit = -1;
+    std::string out;
+};
+
+/** Runs kobuki-studio with args (stderr merged into stdout). */
+Result run(const std::string &args)
+{
+    Result r;
+    const std::string cmd = "'" + kBin + "' " + args + " 2>&1";
+    FILE *p = popen(cmd.c_str(), "r");
+    if (!p)
+        return r;
+    std::array<char, 4096> buf{};
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
+        r.out.append(buf.data(), n);
+    const int status = pclose(p);
+    r.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string readFile(const fs::path &p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+class GradeCli : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        m_dir = fs::temp_directory_path() / ("ks-test-grade-cli-" + std::to_string(::getpid()) + "-" +
+                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+    /** A self-contained student folder made from a fixture. */
+    void student(const std::string &name, const std::string &fixture)
+    {
+        const fs::path fx = kSrc + "/tests/fixtures/controllers/grading";
+        fs::create_directories(m_dir / "class" / name);
+        std::string c = readFile(fx / fixture / "kobukiNavigationStatechart.c");
+        const std::string from = "\"../reference/reference_logic.h\"";
+        if (auto pos = c.find(from); pos != std::string::npos)
+            c.replace(pos, from.size(), "\"reference_logic.h\"");
+        std::ofstream(m_dir / "class" / name / "kobukiNavigationStatechart.c") << c;
+        fs::copy_file(fx / "reference" / "reference_logic.h", m_dir / "class" / name / "reference_logic.h");
+    }
+    fs::path m_dir;
+};
+
+} // namespace
+
+TEST_F(GradeCli, HelpDescribesTheOptionsAndExitCodes)
+{
+    Result r = run("grade --help");
+    EXPECT_EQ(r.exit, 0) << r.out;
+    for (const char *opt : {"--suite", "--seeds", "--jobs", "--junit", "--gradescope", "--json", "--csv"})
+        EXPECT_NE(r.out.find(opt), std::string::npos) << "the help does not mention " << opt << ":\n" << r.out;
+    EXPECT_NE(r.out.find("exit codes"), std::string::npos) << r.out;
+}
+
+TEST_F(GradeCli, TheReferencePassesAndTheReportsValidate)
+{
+    const fs::path junit = m_dir / "junit.xml", gs = m_dir / "results.json";
+    Result r = run("grade '" + kRef + "' --scenario startup-wait --scenario pause-resume --jobs 2 --junit '" +
+                   junit.string() + "' --gradescope '" + gs.string() + "'");
+    EXPECT_EQ(r.exit, 0) << "the reference should pass every requirement:\n" << r.out;
+    EXPECT_NE(r.out.find("Score: 35.0 / 35.0"), std::string::npos) << r.out;
+    std::string error;
+    const std::string xml = readFile(junit);
+    auto root = ks::test::XmlReader(xml).parse(&error);
+    ASSERT_TRUE(root) << error << "\n" << xml;
+    EXPECT_EQ(ks::test::checkJUnit(*root), "") << xml;
+    ks::sim::json::ParseError perr;
+    auto doc = ks::sim::json::parse(readFile(gs), &perr);
+    ASSERT_TRUE(doc) << perr.message;
+    EXPECT_DOUBLE_EQ(doc->find("score")->number, 35.0);
+}
+
+TEST_F(GradeCli, TheTemplateFailsWithTheMomentAndAHint)
+{
+    Result r = run("grade '" + kSrc + "/resources/controllers/template.c' --scenario obstacle-front --jobs 2");
+    EXPECT_EQ(r.exit, 1) << r.out;
+    EXPECT_NE(r.out.find("Failures (first failing moment):"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("R4e timeliness: obstacle-front, seed 1, t = "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("hint: reach the goal in a timely manner"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("R1 startup                ok"), std::string::npos) << "the template waits for Play:\n" << r.out;
+}
+
+TEST_F(GradeCli, BadInputExitsWithTwoAndSaysWhy)
+{
+    Result suite = run("grade '" + kRef + "' --suite navigaton");
+    EXPECT_EQ(suite.exit, 2) << suite.out;
+    EXPECT_NE(suite.out.find("did you mean 'navigation'"), std::string::npos) << suite.out;
+    Result missing = run("grade " + (m_dir / "nope.c").string());
+    EXPECT_EQ(missing.exit, 2) << missing.out;
+    Result seeds = run("grade '" + kRef + "' --seeds many");
+    EXPECT_EQ(seeds.exit, 2) << seeds.out;
+    EXPECT_NE(seeds.out.find("--seeds"), std::string::npos) << seeds.out;
+
+    // A controller that does not compile: exit 2, and Gradescope still gets a results.json with 0.
+    std::ofstream(m_dir / "broken.c") << "#include \"kobukiNavigationStatechart.h\"\n"
+                                         "void KobukiNavigationStatechart(const int16_t a, const int32_t b,\n"
+                                         "  const int32_t c, const KobukiSensors_t s, const accelerometer_t x,\n"
+                                         "  int16_t * const r, int16_t * const l, const bool sim) { *r = 0 }\n";
+    const fs::path gs = m_dir / "results.json";
+    Result broken = run("grade '" + (m_dir / "broken.c").string() + "' --scenario startup-wait --gradescope '" +
+                        gs.string() + "'");
+    EXPECT_EQ(broken.exit, 2) << broken.out;
+    EXPECT_NE(broken.out.find("broken.c:4:"), std::string::npos) << "the error should name the line:\n" << broken.out;
+    ks::sim::json::ParseError perr;
+    auto doc = ks::sim::json::parse(readFile(gs), &perr);
+    ASSERT_TRUE(doc) << perr.message;
+    EXPECT_DOUBLE_EQ(doc->find("score")->number, 0.0);
+}
+
+TEST_F(GradeCli, ABatchGradesEveryStudentAndSurvivesBrokenSubmissions)
+{
+    student("alice", "reference");
+    student("dave", "moves-before-play");
+    fs::create_directories(m_dir / "class" / "bob");
+    std::ofstream(m_dir / "class" / "bob" / "kobukiNavigationStatechart.c")
+        << "#include \"kobukiNavigationStatechart.h\"\n"
+           "void KobukiNavigationStatechart(const int16_t a, const int32_t b, const int32_t c,\n"
+           "  const KobukiSensors_t s, const accelerometer_t x, int16_t * const r, int16_t * const l,\n"
+           "  const bool sim) { syntax error here }\n";
+    fs::create_directories(m_dir / "class" / "carol");
+    const fs::path csv = m_dir / "class.csv";
+    Result r = run("grade '" + (m_dir / "class").string() + "' --scenario startup-wait --jobs 2 --csv '" +
+                   csv.string() + "'");
+    EXPECT_EQ(r.exit, 1) << "some students fail, so the batch exits 1:\n" << r.out;
+    const std::string text = readFile(csv);
+    std::istringstream lines(text);
+    std::string header, line;
+    std::getline(lines, header);
+    EXPECT_EQ(header, "student,status,score,max_score,R1,R4c,note") << text;
+    std::map<std::string, std::string> rows;
+    while (std::getline(lines, line))
+        rows[line.substr(0, line.find(','))] = line;
+    ASSERT_EQ(rows.size(), 4u) << "one row per student:\n" << text;
+    EXPECT_EQ(rows["alice"].substr(0, 36), "alice,passed,20.00,20.00,10.00,10.00") << text;
+    EXPECT_EQ(rows["dave"].substr(0, 34), "dave,failed,10.00,20.00,0.00,10.00") << text;
+    EXPECT_NE(rows["bob"].find("bob,compile error,0.00"), std::string::npos) << text;
+    EXPECT_NE(rows["bob"].find("kobukiNavigationStatechart.c:4:"), std::string::npos) << text;
+    EXPECT_NE(rows["carol"].find("carol,missing,0.00"), std::string::npos) << text;
+}
