@@ -719,3 +719,44 @@ TEST(HillDownhill, FailsDrivingNoseDownForFiveSeconds)
     ok.run(1.0, 0, 0).press().run(4.8, 100, 100, [](TraceRow &row) { row.pitch_rad = -3.0 * kDeg; }).run(1.0, -100, 100);
     EXPECT_VERDICT(judge("H-downhill", ok.rows()), Verdict::Pass);
 }
+
+// ---- behaviours fixed while tuning on the fixtures -----------------------------------------------
+TEST(WheelDropR2cii, IsExercisedByACliffSensorOverAHoleAndIgnoresDropsAtFloorEdges)
+{
+    WorldDef w;
+    w.floors.push_back(square(-5.0, -5.0, 5.0, 5.0));
+    HoleDef hole;
+    hole.outline = square(1.0, -0.3, 1.3, 0.3);
+    w.holes.push_back(hole);
+    MonitorContext ctx;
+    ctx.world = &w;
+    // The centre cliff sensor (0.156 m ahead) reaches the hole at x = 0.844; the robot backs off.
+    TraceBuilder seen(0.08, {0.6, 0.0, 0.0});
+    seen.run(1.0, 0, 0).press().run(1.68, 150, 150).run(1.0, -100, -100, ks::test::cliffCenter);
+    EXPECT_VERDICT(judge("R2c-ii", seen.rows(), {}, ctx), Verdict::Pass);
+    // Dropped wheels at the floor's edge (no hole there) are the cliff monitor's business.
+    TraceBuilder edge(0.08, {4.9, 0.0, 0.0});
+    edge.run(1.0, 0, 0).press().run(4.0, 0, 0, ks::test::dropLeft);
+    EXPECT_VERDICT(judge("R2c-ii", edge.rows(), {}, ctx), Verdict::NotExercised);
+}
+
+TEST(ReorientationR2cv, CountsOnlyTimeSpentDriving)
+{
+    auto b = started();
+    b.run(1.0, 150, 150).tick(-100, -100, ks::test::bumpCenter).run(20.0, 0, 0);
+    EXPECT_VERDICT(judge("R2c-v", b.rows()), Verdict::NotExercised);
+}
+
+TEST(RobustnessR2civ, CountsMovingAboutAsProgressButNotJitterInPlace)
+{
+    auto moving = started();
+    moving.run(1.0, 150, 150).tick(-100, -100, ks::test::bumpCenter);
+    for (int i = 0; i < 6; ++i)
+        moving.run(4.0, 150, 150).run(4.0, -150, -150);  // back and forth over 0.6 m
+    EXPECT_VERDICT(judge("R2c-iv", moving.rows()), Verdict::Pass);
+    auto jitter = started();
+    jitter.run(1.0, 150, 150).tick(-100, -100, ks::test::bumpCenter);
+    for (int i = 0; i < 14; ++i)
+        jitter.run(0.8, 150, 150).run(0.8, -150, -150);  // back and forth over 0.12 m
+    EXPECT_VERDICT(judge("R2c-iv", jitter.rows()), Verdict::Fail);
+}
