@@ -113,7 +113,9 @@ TEST_F(GradeCli, TheTemplateFailsWithTheMomentAndAHint)
     EXPECT_NE(r.out.find("Failures (first failing moment):"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("R4e timeliness: obstacle-front, seed 1, t = "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("hint: reach the goal in a timely manner"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("R1 startup                ok"), std::string::npos) << "the template waits for Play:\n" << r.out;
+    const size_t r1 = r.out.find("\nR1 startup ");
+    ASSERT_NE(r1, std::string::npos) << r.out;
+    EXPECT_EQ(r.out.substr(r.out.find_first_not_of(' ', r1 + 11), 2), "ok") << "the template waits for Play:\n" << r.out;
 }
 
 TEST_F(GradeCli, BadInputExitsWithTwoAndSaysWhy)

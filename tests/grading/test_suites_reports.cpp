@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "json.h"
 #include "ks/sim/grade.h"
@@ -310,4 +313,22 @@ TEST(Reports, TheJsonReportCarriesEveryRunAndVerdict)
     ASSERT_TRUE(doc->find("runs"));
     EXPECT_EQ(doc->find("runs")->items.size(), 6u);
     EXPECT_EQ(doc->find("requirements")->items.size(), 2u);
+}
+
+TEST(GradingDocs, DocumentEveryMonitorThresholdWithItsDefault)
+{
+    std::ifstream in(std::string(KS_TEST_SOURCE_DIR) + "/docs/grading.md");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    const std::string doc = ss.str();
+    ASSERT_FALSE(doc.empty()) << "docs/grading.md is missing";
+    for (const auto &m : monitorRegistry()) {
+        for (const auto &t : m.thresholds) {
+            char def[32];
+            std::snprintf(def, sizeof def, "%g", t.value);
+            const std::string row = "| " + m.id + " | " + m.title + " | `" + t.name + "` | " + def + " |";
+            EXPECT_NE(doc.find(row), std::string::npos)
+                << "docs/grading.md's threshold table lacks (or has a stale) row: " << row;
+        }
+    }
 }

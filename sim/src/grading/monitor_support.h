@@ -67,6 +67,22 @@ inline double forwardCmd_mm_s(const TraceRow &r)
     return 0.5 * (double(r.leftCmd_mm_s) + double(r.rightCmd_mm_s));
 }
 
+/** Wrapped change of the true heading since the previous row, degrees (0 on the first row). */
+class YawDelta {
+public:
+    double update(const TraceRow &row)
+    {
+        const double d = m_have ? toDeg(wrapRad(row.pose.yaw_rad - m_prev)) : 0.0;
+        m_have = true;
+        m_prev = row.pose.yaw_rad;
+        return d;
+    }
+
+private:
+    bool m_have = false;
+    double m_prev = 0.0;
+};
+
 /**
  * Tracks the Play button as the requirements see it: the first press starts the run, then presses
  * alternate pause / resume. The ground orientation is the true heading at the first press.

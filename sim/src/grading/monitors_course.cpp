@@ -148,14 +148,12 @@ public:
     using Monitor::Monitor;
     void observe(const TraceRow &row) override
     {
-        if (!m_have) {
-            m_have = true;
-            m_prevYaw = row.pose.yaw_rad;
+        const double d = m_yaw.update(row);
+        if (!m_haveAnchor) {
+            m_haveAnchor = true;
             m_anchor = row;
             return;
         }
-        const double d = toDeg(wrapRad(row.pose.yaw_rad - m_prevYaw));
-        m_prevYaw = row.pose.yaw_rad;
         const double away = std::hypot(row.pose.x_m - m_anchor.pose.x_m, row.pose.y_m - m_anchor.pose.y_m);
         if (away > threshold("radius_m") ||
             (std::fabs(d) > 0.05 && m_turned != 0.0 && (d > 0) != (m_turned > 0))) {
@@ -173,8 +171,9 @@ public:
     }
 
 private:
-    bool m_have = false;
-    double m_prevYaw = 0.0, m_turned = 0.0;
+    YawDelta m_yaw;
+    bool m_haveAnchor = false;
+    double m_turned = 0.0;
     TraceRow m_anchor;
 };
 

@@ -26,13 +26,7 @@ public:
     using Monitor::Monitor;
     void observe(const TraceRow &row) override
     {
-        if (!m_have) {
-            m_have = true;
-            m_prevYaw = row.pose.yaw_rad;
-            return;
-        }
-        const double d = toDeg(wrapRad(row.pose.yaw_rad - m_prevYaw));
-        m_prevYaw = row.pose.yaw_rad;
+        const double d = m_yaw.update(row);
         if (std::fabs(row.forwardSpeed_m_s) >= threshold("inPlaceSpeed_m_s")) {
             m_turned = 0.0;
             return;
@@ -59,8 +53,8 @@ public:
     }
 
 private:
-    bool m_have = false;
-    double m_prevYaw = 0.0, m_turned = 0.0;
+    YawDelta m_yaw;
+    double m_turned = 0.0;
     TraceRow m_startRow;
 };
 

@@ -152,12 +152,12 @@ std::string formatSummary(const GradeReport &report)
     for (size_t i = 0; i < report.scenarios.size(); ++i)
         out << "  S" << (i + 1) << " " << report.scenarios[i].name << " (" << report.scenarios[i].seeds
             << " seeds)\n";
-    out << "\n" << pad("requirement", 26);
+    out << "\n" << pad("requirement", 32);
     for (size_t i = 0; i < report.scenarios.size(); ++i)
         out << pad("S" + std::to_string(i + 1), 7);
     out << pad("verdict", 15) << "points\n";
     for (const auto &r : report.requirements) {
-        out << pad(r.id + " " + r.title, 26).substr(0, 26);
+        out << pad(r.id + " " + r.title, 32).substr(0, 32);
         for (const auto &sc : report.scenarios) {
             Cell c = cellOf(report, sc.name, r.id);
             std::string cell;
