@@ -233,7 +233,9 @@ GradeReport gradeBuild(const ControllerBuild &build, const SuiteDef &suite, cons
 GradeReport gradeSource(const std::string &source, const SuiteDef &suite, const GradeOptions &options)
 {
     ControllerBuild build = buildController(source, options.build);
-    return gradeBuild(build, suite, options);
+    GradeReport report = gradeBuild(build, suite, options);
+    discardBuild(build);   // removes the temp build folder (a caller-given one is kept)
+    return report;
 }
 
 std::vector<Submission> findSubmissions(const std::string &dir)
