@@ -34,3 +34,6 @@ target_sources(ks_sim PRIVATE
 )
 target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
 # --- end debug ------------------------------------------------------------------------------------
+
+# Grading: monitors, suites, reports (sources listed in src/grading/CMakeLists.txt).
+add_subdirectory(src/grading)
