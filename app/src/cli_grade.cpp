@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "cli_args.h"
+#include "cli_controller.h"
 #include "ks/sim/grade.h"
 #include "ks/sim/reports.h"
 #include "ks/sim/suite.h"
@@ -51,7 +52,7 @@ int cmdGrade(const Args &args)
         "\n"
         "exit codes: 0 every requirement passed, 1 some requirement failed or was not exercised\n"
         "(batch: for some student), 2 bad input or usage (a single controller that does not compile).");
-    p.positional("CONTROLLER.c|SUBMISSIONS_DIR...", "the controller to grade, or folders of submissions", 1, -1);
+    p.positional("CONTROLLER.c|SUBMISSIONS_DIR...", "the controller (.c or statechart .scxml) to grade, or folders of submissions", 1, -1);
     p.value("--suite", "NAME|FILE", "suite to grade against (default: navigation; see 'kobuki-studio list suites')");
     p.value("--seeds", "N", "runs per scenario, overriding the suite's seed counts");
     p.value("--jobs", "N", "parallel worker runs (default: the number of cores)");
@@ -120,7 +121,15 @@ int cmdGrade(const Args &args)
             std::cerr << "kobuki-studio grade: --csv needs a folder of submissions\n";
             return kExitUsage;
         }
-        ks::sim::GradeReport report = ks::sim::gradeSource(inputs[0], *suite, opts);
+        // A statechart is generated first (robot control period for its timers), then graded.
+        std::string source, chartError;
+        if (!controllerSourceFor(inputs[0], KS_PROFILE_ROBOT, &source, &chartError)) {
+            std::cerr << chartError << '\n';
+            return kExitUsage;
+        }
+        ks::sim::GradeReport report = ks::sim::gradeSource(source, *suite, opts);
+        if (source != inputs[0])
+            report.submission = fs::path(inputs[0]).stem().string();
         if (quiet)
             std::cout << report.submission << ": " << report.score << " / " << report.maxScore << "\n";
         else
