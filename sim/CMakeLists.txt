@@ -31,6 +31,7 @@ target_sources(ks_sim PRIVATE
   src/debug/why_not.cpp
   src/debug/break_run.cpp
   src/debug/session.cpp
+  src/debug/timeline.cpp
 )
 target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
 # --- end debug ------------------------------------------------------------------------------------

@@ -10,6 +10,7 @@ ks_add_gtest(test_sim_debug
     test_scenario.cpp
     test_session.cpp
     test_recording_sim.cpp
+    test_timeline.cpp
     controller_fixture.cpp
     fake_kobuki.cpp
   LIBS ks::sim)
