@@ -1,6 +1,7 @@
 // Tests of the headless break: stops at the first tick where the condition holds, reports it.
 #include "ks/sim/debug/break_run.h"
 
+#include "scripted_rows.h"
 #include <gtest/gtest.h>
 
 using namespace ks::sim;
@@ -11,17 +12,11 @@ namespace {
 // 100 rows at 80 ms; the left bumper goes down at tick 42 while netAngle is -50.
 std::vector<TraceRow> rows()
 {
-    std::vector<TraceRow> out;
-    for (uint32_t k = 0; k < 100; ++k) {
-        TraceRow r;
-        r.tick = k;
-        r.t_s = 0.08 * k;
+    return ks::test::scriptedRows(100, [](uint32_t k, TraceRow &r) {
         r.state = k < 40 ? 4 : 5;
         r.netAngle = -static_cast<int32_t>(k) - 8;
         r.sensors.bumps_wheelDrops.bumpLeft = k >= 42;
-        out.push_back(r);
-    }
-    return out;
+    });
 }
 
 } // namespace

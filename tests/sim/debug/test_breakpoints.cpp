@@ -1,6 +1,7 @@
 // Tests of breakpoints: each kind hits at the expected tick of a scripted row sequence.
 #include "ks/sim/debug/breakpoints.h"
 
+#include "scripted_rows.h"
 #include <gtest/gtest.h>
 
 using namespace ks::sim;
@@ -22,20 +23,14 @@ ExprOptions names()
 // tick 12, turn from tick 13 (netAngle falls by 10 per tick), drive again from tick 20.
 std::vector<TraceRow> script()
 {
-    std::vector<TraceRow> rows;
-    for (uint32_t k = 0; k < 30; ++k) {
-        TraceRow r;
-        r.tick = k;
-        r.t_s = 0.08 * k;
+    return ks::test::scriptedRows(30, [](uint32_t k, TraceRow &r) {
         r.state = k == 0 ? INITIAL : k < 3 ? WAIT_PRESS : k < 5 ? WAIT_RELEASE : k < 13 ? DRIVE
                                    : k < 20 ? TURN : DRIVE;
         r.sensors.buttons.B0 = k == 3 || k == 4;
         r.sensors.bumps_wheelDrops.bumpLeft = k >= 12 && k <= 14;
         r.netDistance = k >= 5 && k < 13 ? static_cast<int32_t>(k - 5) * 8 : 56;
         r.netAngle = k >= 13 && k < 20 ? -10 * static_cast<int32_t>(k - 12) : (k >= 20 ? -70 : 0);
-        rows.push_back(r);
-    }
-    return rows;
+    });
 }
 
 // Runs the set over the script; returns the ticks where breakpoint `id` hit, and the reasons.

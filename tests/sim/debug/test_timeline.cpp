@@ -1,6 +1,7 @@
 // Tests of the timeline data: state band, event marks at rising edges, scrubbing by time.
 #include "ks/sim/debug/timeline.h"
 
+#include "scripted_rows.h"
 #include <gtest/gtest.h>
 
 using namespace ks::sim;
@@ -10,11 +11,7 @@ namespace {
 
 std::vector<TraceRow> rows()
 {
-    std::vector<TraceRow> out;
-    for (uint32_t k = 0; k < 20; ++k) {
-        TraceRow r;
-        r.tick = k;
-        r.t_s = 0.08 * k;
+    return ks::test::scriptedRows(20, [](uint32_t k, TraceRow &r) {
         r.state = k < 3 ? 0 : k < 12 ? 4 : 5;
         r.sensors.buttons.B0 = k == 1 || k == 2;
         r.sensors.bumps_wheelDrops.bumpLeft = k >= 10 && k <= 13;
@@ -22,9 +19,7 @@ std::vector<TraceRow> rows()
         r.sensors.cliffRight = k == 15;
         if (k == 18)
             r.events = kEventFell;
-        out.push_back(r);
-    }
-    return out;
+    });
 }
 
 } // namespace
