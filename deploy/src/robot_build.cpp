@@ -1,0 +1,284 @@
+// Builds the robot binary: student controller + nav runtime, one direct cross-compiler call.
+#include "ks/deploy/robot_build.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+
+#include <algorithm>
+#include <map>
+
+namespace ks::deploy {
+namespace {
+
+bool isNavDir(const QString &dir)
+{
+    return !dir.isEmpty() && QFileInfo(dir + "/include/ks/loop.h").isFile();
+}
+
+QString readText(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QString::fromUtf8(f.readAll());
+}
+
+/** True when a C file defines the course's controller function (another controller, not a helper). */
+bool definesController(const QString &text)
+{
+    static const QRegularExpression def("\\bKobukiNavigationStatechart\\s*\\([^;{]*\\)\\s*\\{");
+    return def.match(text).hasMatch();
+}
+
+QStringList cFilesIn(const QString &dir)
+{
+    QStringList out;
+    QDir d(dir);
+    for (const QString &f : d.entryList({"*.c"}, QDir::Files, QDir::Name))
+        out << d.absoluteFilePath(f);
+    return out;
+}
+
+/**
+ * Student files written on Windows include headers with the wrong case or with their own absolute
+ * paths. For each quoted include that does not resolve, a shim (symlink named exactly as written)
+ * points at the header found case-insensitively by its base name. Returns shim -> real path.
+ */
+std::map<QString, QString> makeIncludeShims(const QStringList &studentFiles,
+                                            const QStringList &searchDirs, const QString &shimDir)
+{
+    static const QRegularExpression inc("^\\s*#\\s*include\\s*\"([^\"]+)\"",
+                                        QRegularExpression::MultilineOption);
+    std::map<QString, QString> shims;
+    for (const QString &file : studentFiles) {
+        const QString here = QFileInfo(file).absolutePath();
+        auto it = inc.globalMatch(readText(file));
+        while (it.hasNext()) {
+            const QString name = it.next().captured(1);
+            if (name.contains("..") || QFileInfo::exists(here + "/" + name))
+                continue;
+            bool found = false;
+            for (const QString &d : searchDirs)
+                found = found || QFileInfo::exists(d + "/" + name);
+            if (found)
+                continue;
+            QString base = name.section(QRegularExpression("[/\\\\]"), -1);
+            for (const QString &d : QStringList{here} + searchDirs) {
+                QDir dir(d);
+                const QStringList entries = dir.entryList(QDir::Files);
+                auto match = std::find_if(entries.begin(), entries.end(), [&](const QString &e) {
+                    return e.compare(base, Qt::CaseInsensitive) == 0;
+                });
+                if (match == entries.end())
+                    continue;
+                const QString shim = shimDir + "/" + name;
+                QDir().mkpath(QFileInfo(shim).absolutePath());
+                if (QFile::link(dir.absoluteFilePath(*match), shim))
+                    shims[shim] = dir.absoluteFilePath(*match);
+                break;
+            }
+        }
+    }
+    return shims;
+}
+
+} // namespace
+
+std::string findNavRuntime()
+{
+    const QString env = QProcessEnvironment::systemEnvironment().value("KS_NAV_DIR");
+    if (!env.isEmpty())
+        return isNavDir(env) ? QDir(env).absolutePath().toStdString() : std::string();
+    QStringList candidates;
+    if (QCoreApplication::instance()) {
+        const QString bin = QCoreApplication::applicationDirPath();
+        candidates << bin + "/../share/kobuki-studio/nav";
+    }
+    QFileInfo self("/proc/self/exe");
+    if (self.exists())
+        candidates << self.canonicalFilePath().section('/', 0, -2) + "/../share/kobuki-studio/nav";
+    candidates << QStringLiteral(KS_NAV_SOURCE_DIR);
+    for (const QString &c : candidates) {
+        if (isNavDir(c))
+            return QDir(c).canonicalPath().toStdString();
+    }
+    return {};
+}
+
+std::vector<std::string> navRuntimeSources(const std::string &navDir)
+{
+    std::vector<std::string> out;
+    const QString root = QString::fromStdString(navDir);
+    for (const char *sub : {"src", "port/myrio", "compat"}) {
+        for (const QString &f : cFilesIn(root + "/" + sub))
+            out.push_back(f.toStdString());
+    }
+    return out;
+}
+
+RobotBuildResult buildRobot(const RobotBuildRequest &request)
+{
+    RobotBuildResult result;
+    QElapsedTimer timer;
+    timer.start();
+
+    const QFileInfo controller(QString::fromStdString(request.controller));
+    if (!controller.isFile()) {
+        result.status = Status::error(ErrorKind::LocalFile,
+                                      "controller '" + request.controller + "' does not exist",
+                                      "give the path of your KobukiNavigationStatechart .c file");
+        return result;
+    }
+    const QString controllerText = readText(controller.absoluteFilePath());
+    if (!definesController(controllerText)) {
+        result.status = Status::error(
+            ErrorKind::Usage,
+            request.controller + ":1:1: no definition of KobukiNavigationStatechart() in this file",
+            "the robot calls the course's KobukiNavigationStatechart(...) every 80 ms: build the .c "
+            "file that defines it");
+        return result;
+    }
+    Toolchain tc = request.toolchain.valid() ? request.toolchain : defaultToolchain();
+    if (!tc.valid()) {
+        result.status = Status::error(
+            ErrorKind::Toolchain, "no ARM cross compiler found for the myRIO",
+            "install Debian's gcc-arm-linux-gnueabi and libc6-dev-armel-cross, or NI's Linux RT "
+            "toolchain, or set KS_ARM_CC (and KS_ARM_SYSROOT) to your compiler");
+        return result;
+    }
+    const std::string navDir = request.navDir.empty() ? findNavRuntime() : request.navDir;
+    if (!isNavDir(QString::fromStdString(navDir))) {
+        result.status = Status::error(ErrorKind::LocalFile,
+                                      "the nav robot runtime was not found" +
+                                          (navDir.empty() ? std::string() : " in '" + navDir + "'"),
+                                      "set KS_NAV_DIR to the folder with include/ks/loop.h");
+        return result;
+    }
+    const QString nav = QString::fromStdString(navDir);
+    const QString studentDir = controller.absolutePath();
+
+    QStringList studentFiles{controller.absoluteFilePath()};
+    if (request.includeSiblings) {
+        for (const QString &f : cFilesIn(studentDir)) {
+            if (f != controller.absoluteFilePath() && !definesController(readText(f)))
+                studentFiles << f;
+        }
+    }
+    QStringList sources = studentFiles;
+    const QString myRio = QString::fromStdString(request.myRioLibraryDir);
+    if (!myRio.isEmpty() && !QFileInfo(myRio + "/MyRio.h").isFile()) {
+        result.status = Status::error(ErrorKind::LocalFile,
+                                      "'" + request.myRioLibraryDir + "' has no MyRio.h",
+                                      "choose the folder of NI's myRIO C support files "
+                                      "(MyRio.h, MyRio.c, NiFpga.c, ...)");
+        return result;
+    }
+    for (const std::string &s : navRuntimeSources(navDir)) {
+        // NI's own library replaces the compat stubs of the myRIO calls.
+        if (!myRio.isEmpty() && QString::fromStdString(s).startsWith(nav + "/compat/"))
+            continue;
+        sources << QString::fromStdString(s);
+    }
+    if (!myRio.isEmpty())
+        sources << cFilesIn(myRio);
+
+    QStringList includeDirs{studentDir};
+    if (!myRio.isEmpty())
+        includeDirs << myRio;
+    includeDirs << nav + "/include";
+    for (const char *sub : {"compat", "port/myrio"}) {
+        if (QFileInfo(nav + "/" + sub).isDir() && (myRio.isEmpty() || QString(sub) != "compat"))
+            includeDirs << nav + "/" + sub;
+    }
+    QTemporaryDir shimDir;
+    std::map<QString, QString> shims;
+    if (shimDir.isValid()) {
+        QStringList studentHeaders = studentFiles;
+        for (const QString &h : QDir(studentDir).entryList({"*.h"}, QDir::Files))
+            studentHeaders << studentDir + "/" + h;
+        shims = makeIncludeShims(studentHeaders, includeDirs, shimDir.path());
+        if (!shims.empty())
+            includeDirs << shimDir.path();
+    }
+
+    QStringList args{"-std=gnu11", "-O2"};
+    for (const std::string &f : myRioTargetFlags())
+        args << QString::fromStdString(f);
+    args << "-static" << "-fdiagnostics-color=never" << "-Wall";
+    if (!tc.sysroot.empty())
+        args << "--sysroot=" + QString::fromStdString(tc.sysroot);
+    if (!myRio.isEmpty())
+        args << "-DKS_HAVE_NI_MYRIO=1";
+    for (const QString &d : includeDirs)
+        args << "-I" + d;
+    args << "-include" << "stdint.h" << "-include" << "stdbool.h";
+    for (const std::string &f : tc.extraFlags)
+        args << QString::fromStdString(f);
+    args << sources;
+    const QFileInfo out(QString::fromStdString(request.output));
+    QDir().mkpath(out.absolutePath());
+    args << "-o" << out.absoluteFilePath() << "-lm";
+
+    result.command.push_back(tc.compiler);
+    for (const QString &a : args)
+        result.command.push_back(a.toStdString());
+    for (const QString &s : sources)
+        result.sources.push_back(s.toStdString());
+
+    QProcess cc;
+    cc.setProcessChannelMode(QProcess::MergedChannels);
+    cc.start(QString::fromStdString(tc.compiler), args);
+    if (!cc.waitForStarted(10000)) {
+        result.status = Status::error(ErrorKind::Toolchain,
+                                      "could not start the cross compiler '" + tc.compiler + "'",
+                                      "check the toolchain setting (compiler path) or set KS_ARM_CC");
+        return result;
+    }
+    if (!cc.waitForFinished(request.timeout_ms)) {
+        cc.kill();
+        cc.waitForFinished(2000);
+        result.status = Status::error(ErrorKind::Timeout,
+                                      "the cross compiler did not finish within " +
+                                          std::to_string(request.timeout_ms / 1000) + " s");
+        return result;
+    }
+    result.compilerOutput = QString::fromLocal8Bit(cc.readAll()).toStdString();
+    for (const auto &[shim, real] : shims) {
+        // Messages point at the student's real header, not our shim link.
+        size_t at;
+        while ((at = result.compilerOutput.find(shim.toStdString())) != std::string::npos)
+            result.compilerOutput.replace(at, size_t(shim.size()), real.toStdString());
+    }
+    result.messages = parseCompilerOutput(result.compilerOutput);
+    result.elapsed_s = double(timer.nsecsElapsed()) * 1e-9;
+    if (cc.exitStatus() != QProcess::NormalExit || cc.exitCode() != 0) {
+        int errors = int(std::count_if(result.messages.begin(), result.messages.end(),
+                                       [](const CompilerMessage &m) {
+                                           return m.severity == MessageSeverity::Error;
+                                       }));
+        std::string first;
+        for (const auto &m : result.messages) {
+            if (m.severity == MessageSeverity::Error) {
+                first = m.format();
+                break;
+            }
+        }
+        result.status = Status::error(
+            ErrorKind::CompileFailed,
+            "the robot build failed with " + std::to_string(errors) + " error(s)" +
+                (first.empty() ? std::string() : ": " + first),
+            first.empty() ? "see the compiler output" : "fix the first error and build again");
+        return result;
+    }
+    result.status = Status::success();
+    return result;
+}
+
+} // namespace ks::deploy

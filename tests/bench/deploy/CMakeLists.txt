@@ -1,0 +1,6 @@
+# tests/bench/deploy: one-click deploy on loopback (connect, login, pre-flight, upload, start), printed.
+add_executable(ks_bench_deploy bench_deploy.cpp)
+target_link_libraries(ks_bench_deploy PRIVATE ks::deploy ks_test_sshd)
+target_include_directories(ks_bench_deploy PRIVATE ${PROJECT_SOURCE_DIR}/tests/deploy)
+target_compile_definitions(ks_bench_deploy PRIVATE KS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ks_set_warnings(ks_bench_deploy)

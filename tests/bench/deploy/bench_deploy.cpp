@@ -1,0 +1,74 @@
+// Benchmark: "one click -> program running" on a loopback sshd; prints each step's time (goal < 3 s).
+#include <QElapsedTimer>
+#include <QFile>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "ks/deploy/deployer.h"
+#include "ks/deploy/robot_build.h"
+#include "loopback_sshd.h"
+
+using namespace ks::deploy;
+
+int main(int argc, char **argv)
+{
+    const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+    // The binary to upload: a real robot build when given, else 700 KB of a stand-in script.
+    std::string binary = argc > 2 ? argv[2] : std::string();
+    QElapsedTimer t;
+    t.start();
+    const bool heavyRc = std::getenv("KS_BENCH_HEAVY_RC") != nullptr;
+    ks::test::LoopbackSshd sshd(!heavyRc);
+    if (!sshd.error().empty()) {
+        std::fprintf(stderr, "bench_deploy: %s\n", sshd.error().c_str());
+        return 1;
+    }
+    std::printf("loopback sshd up in %.3f s (port %d)%s\n", double(t.elapsed()) / 1000.0, sshd.port(),
+                heavyRc ? ", remote commands source the account's ~/.bashrc" : "");
+    if (binary.empty()) {
+        binary = sshd.dir() + "/robot";
+        QFile f(QString::fromStdString(binary));
+        f.open(QIODevice::WriteOnly);
+        QByteArray script = "#!/bin/sh\ntrap 'exit 0' TERM\nwhile true; do sleep 0.05; done\nexit 0\n";
+        script += QByteArray(700 * 1024 - script.size(), '#');
+        f.write(script);
+    }
+    DeployOptions o;
+    o.target.host = "127.0.0.1";
+    o.target.port = sshd.port();
+    o.target.user = "root";
+    o.target.identityFile = sshd.identity();
+    o.target.knownHostsFile = sshd.writeKnownHosts();
+    o.remoteDir = sshd.dir() + "/remote";
+    std::printf("%-4s %8s %8s %8s %8s %8s %8s  (s, binary %lld KiB)\n", "run", "connect", "login",
+                "preflt", "upload", "start", "total",
+                (long long)(QFile(QString::fromStdString(binary)).size() / 1024));
+    std::vector<double> totals;
+    for (int i = 0; i < runs; ++i) {
+        Deployer d(o);   // a fresh click: new session each time
+        QElapsedTimer click;
+        click.start();
+        Status st = d.deploy(binary);
+        const double total = double(click.nsecsElapsed()) * 1e-9;
+        if (!st) {
+            std::fprintf(stderr, "deploy failed: %s\n", st.describe().c_str());
+            return 1;
+        }
+        const auto &tm = d.timings();
+        std::printf("%-4d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f\n", i + 1, tm.connect_s,
+                    tm.authenticate_s, tm.preflight_s, tm.upload_s, tm.start_s, total);
+        totals.push_back(total);
+        QElapsedTimer s;
+        s.start();
+        d.stop();
+        if (i == 0)
+            std::printf("     stop: %.3f s\n", double(s.elapsed()) / 1000.0);
+    }
+    std::sort(totals.begin(), totals.end());
+    std::printf("one click -> running: median %.3f s, max %.3f s over %d runs (goal < 3 s)\n",
+                totals[totals.size() / 2], totals.back(), runs);
+    return 0;
+}
