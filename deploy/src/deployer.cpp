@@ -175,7 +175,12 @@ Status Deployer::deploy(const std::string &localBinary)
 {
     QElapsedTimer total;
     total.start();
+    const DeployTimings before = m_timings;
     m_timings = DeployTimings{};
+    if (m_session->isOpen()) {   // opened earlier (e.g. to ask about the host key): keep its times
+        m_timings.connect_s = before.connect_s;
+        m_timings.authenticate_s = before.authenticate_s;
+    }
     const QFileInfo bin(QString::fromStdString(localBinary));
     if (!bin.isFile())
         return Status::error(ErrorKind::LocalFile, "program '" + localBinary + "' does not exist",

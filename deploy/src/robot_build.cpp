@@ -256,7 +256,7 @@ RobotBuildResult buildRobot(const RobotBuildRequest &request)
         while ((at = result.compilerOutput.find(shim.toStdString())) != std::string::npos)
             result.compilerOutput.replace(at, size_t(shim.size()), real.toStdString());
     }
-    result.messages = parseCompilerOutput(result.compilerOutput);
+    result.messages = parseCompilerOutput(result.compilerOutput, result.sources);
     result.elapsed_s = double(timer.nsecsElapsed()) * 1e-9;
     if (cc.exitStatus() != QProcess::NormalExit || cc.exitCode() != 0) {
         int errors = int(std::count_if(result.messages.begin(), result.messages.end(),

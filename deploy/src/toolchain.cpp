@@ -155,13 +155,14 @@ int findSymbolLine(const std::string &file, const std::string &symbol)
 
 } // namespace
 
-std::vector<CompilerMessage> parseCompilerOutput(const std::string &output)
+std::vector<CompilerMessage> parseCompilerOutput(const std::string &output,
+                                                 const std::vector<std::string> &sources)
 {
     static const QRegularExpression withColumn(
         "^(.+?):(\\d+):(\\d+): (fatal error|error|warning|note): (.*)$");
     static const QRegularExpression withLine("^(.+?):(\\d+): (fatal error|error|warning|note): (.*)$");
     static const QRegularExpression linkerRef(
-        "^(.+?):(?:(\\d+)|\\([^)]*\\)): (undefined reference to `([^']+)'|multiple definition of "
+        "^(?:(.+?):)?(?:(\\d+)|\\([^)]*\\)): (undefined reference to `([^']+)'|multiple definition of "
         "`([^']+)'.*)$");
     static const QRegularExpression toolError("^(?:\\S*/)?(?:ld|collect2|[\\w.-]*gcc)(?:\\.exe)?: "
                                               "(?:(fatal error|error|warning): )?(.*)$");
@@ -185,9 +186,21 @@ std::vector<CompilerMessage> parseCompilerOutput(const std::string &output)
             QString symbol = m3.captured(4).isEmpty() ? m3.captured(5) : m3.captured(4);
             if (msg.file.find("/usr/bin/ld") == 0 || msg.file.rfind(".o") + 2 == msg.file.size())
                 msg.file.clear();   // an object file, not a source: no location to click
+            if (!msg.file.empty() && msg.file.find('/') == std::string::npos) {
+                for (const std::string &src : sources) {
+                    const size_t slash = src.rfind('/');
+                    if (src.substr(slash == std::string::npos ? 0 : slash + 1) == msg.file) {
+                        msg.file = src;
+                        break;
+                    }
+                }
+            }
             if (msg.line == 0 && !msg.file.empty())
                 msg.line = findSymbolLine(msg.file, symbol.toStdString());
-            if (m3.captured(4).size())
+            if (symbol == "main")
+                msg.message += " (the robot runtime's nav/port/myrio sources are missing: set "
+                               "KS_NAV_DIR to a complete nav folder)";
+            else if (m3.captured(4).size())
                 msg.message += " (no definition of '" + symbol.toStdString() +
                                "' in the controller's sources or the robot runtime)";
             out.push_back(msg);

@@ -42,10 +42,11 @@ TEST(CompilerOutput, LinkerErrorsPointAtTheFirstUseOfTheSymbol)
     f.open(QIODevice::WriteOnly);
     f.write("void a(void);\nvoid KobukiNavigationStatechart(void)\n{\n    helper(1);\n}\n");
     f.close();
-    const std::string out = "/usr/bin/ld: /tmp/ccX.o: in function `KobukiNavigationStatechart':\n" +
-                            src.toStdString() + ":(.text+0x1c): undefined reference to `helper'\n"
+    // The linker names the source by its base name only.
+    const std::string out = "/usr/bin/ld: /tmp/ccX.o: in function `KobukiNavigationStatechart':\n"
+                            "ctl.c:(.text+0x1c): undefined reference to `helper'\n"
                             "collect2: error: ld returned 1 exit status\n";
-    auto msgs = parseCompilerOutput(out);
+    auto msgs = parseCompilerOutput(out, {"/elsewhere/other.c", src.toStdString()});
     ASSERT_EQ(msgs.size(), 1u) << "the collect2 summary is dropped when a located error exists";
     EXPECT_EQ(msgs[0].file, src.toStdString());
     EXPECT_EQ(msgs[0].line, 4) << "the undefined symbol's first use is on line 4";

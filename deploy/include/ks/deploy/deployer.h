@@ -36,7 +36,7 @@ struct DeployOptions {
 /** The steps of a deploy, for a progress bar. */
 enum class DeployStep { Connect, Authenticate, Preflight, Upload, StopPrevious, Start, Running };
 
-/** Measured durations of the last deploy(), seconds. */
+/** Measured durations of the last deploy(), seconds; total_s is the deploy() call alone. */
 struct DeployTimings {
     double connect_s = 0, authenticate_s = 0, preflight_s = 0, upload_s = 0, start_s = 0, total_s = 0;
 };

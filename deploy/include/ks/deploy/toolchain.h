@@ -55,8 +55,11 @@ struct CompilerMessage {
 /**
  * Parses gcc/ld output into messages: "file:line:col: error|warning|note: text", "file:line: ...",
  * linker "file.c:(.text+0x1c): undefined reference to `f'" and "collect2"/"ld" errors without a
- * location. Context lines (source excerpts, carets, "In function") are skipped.
+ * location. Context lines (source excerpts, carets, "In function") are skipped. The linker names
+ * sources by base name: sources (full paths of the compiled files) resolves them, and the line of
+ * an undefined symbol's first use is looked up in that file.
  */
-std::vector<CompilerMessage> parseCompilerOutput(const std::string &output);
+std::vector<CompilerMessage> parseCompilerOutput(const std::string &output,
+                                                 const std::vector<std::string> &sources = {});
 
 } // namespace ks::deploy
