@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <map>
 
+#include "ks/student_flags.h"
+
 namespace ks::deploy {
 namespace {
 
@@ -112,13 +114,18 @@ std::string findNavRuntime()
     return {};
 }
 
-std::vector<std::string> navRuntimeSources(const std::string &navDir)
+std::vector<std::string> navRuntimeSources(const std::string &navDir, bool withNiLibrary)
 {
     std::vector<std::string> out;
     const QString root = QString::fromStdString(navDir);
     for (const char *sub : {"src", "port/myrio", "compat"}) {
-        for (const QString &f : cFilesIn(root + "/" + sub))
+        if (withNiLibrary && QString(sub) == "compat")
+            continue;   // NI's own MyRio.c/NiFpga.c replace the stand-ins
+        for (const QString &f : cFilesIn(root + "/" + sub)) {
+            if (f.endsWith(withNiLibrary ? "_stub.c" : "_ni.c"))
+                continue;
             out.push_back(f.toStdString());
+        }
     }
     return out;
 }
@@ -173,21 +180,21 @@ RobotBuildResult buildRobot(const RobotBuildRequest &request)
     }
     QStringList sources = studentFiles;
     const QString myRio = QString::fromStdString(request.myRioLibraryDir);
-    if (!myRio.isEmpty() && !QFileInfo(myRio + "/MyRio.h").isFile()) {
-        result.status = Status::error(ErrorKind::LocalFile,
-                                      "'" + request.myRioLibraryDir + "' has no MyRio.h",
-                                      "choose the folder of NI's myRIO C support files "
-                                      "(MyRio.h, MyRio.c, NiFpga.c, ...)");
-        return result;
+    if (!myRio.isEmpty()) {
+        for (const char *needed : {"MyRio.h", "MyRio.c", "NiFpga.c"}) {
+            if (!QFileInfo(myRio + "/" + needed).isFile()) {
+                result.status = Status::error(ErrorKind::LocalFile,
+                                              "'" + request.myRioLibraryDir + "' has no " + needed,
+                                              "choose the folder of NI's \"C Support for myRIO\" "
+                                              "(MyRio.h, MyRio.c, NiFpga.c, ...)");
+                return result;
+            }
+        }
     }
-    for (const std::string &s : navRuntimeSources(navDir)) {
-        // NI's own library replaces the compat stubs of the myRIO calls.
-        if (!myRio.isEmpty() && QString::fromStdString(s).startsWith(nav + "/compat/"))
-            continue;
+    for (const std::string &s : navRuntimeSources(navDir, !myRio.isEmpty()))
         sources << QString::fromStdString(s);
-    }
     if (!myRio.isEmpty())
-        sources << cFilesIn(myRio);
+        sources << myRio + "/MyRio.c" << myRio + "/NiFpga.c";
 
     QStringList includeDirs{studentDir};
     if (!myRio.isEmpty())
@@ -208,23 +215,36 @@ RobotBuildResult buildRobot(const RobotBuildRequest &request)
             includeDirs << shimDir.path();
     }
 
-    QStringList args{"-std=gnu11", "-O2"};
+    // nav's student rule, except its -include pair, which goes after the include path below.
+    QStringList args;
+    for (const QString &f : QString(KS_STUDENT_C_FLAGS).split(' ', Qt::SkipEmptyParts)) {
+        if (f.startsWith("-std="))
+            args << f;
+    }
+    args << "-O2";
     for (const std::string &f : myRioTargetFlags())
         args << QString::fromStdString(f);
-    args << "-static" << "-fdiagnostics-color=never" << "-Wall";
+    args << QString(KS_ARM_LINK_FLAGS).split(' ', Qt::SkipEmptyParts);
+    args << "-fdiagnostics-color=never" << "-Wall";
     if (!tc.sysroot.empty())
         args << "--sysroot=" + QString::fromStdString(tc.sysroot);
     if (!myRio.isEmpty())
-        args << "-DKS_HAVE_NI_MYRIO=1";
+        args << "-DMyRio_1900" << "-DKS_WITH_NI_MYRIO=1";
     for (const QString &d : includeDirs)
         args << "-I" + d;
-    args << "-include" << "stdint.h" << "-include" << "stdbool.h";
+    const QStringList rule = QString(KS_STUDENT_C_FLAGS).split(' ', Qt::SkipEmptyParts);
+    for (int i = 0; i < rule.size(); ++i) {
+        if (rule[i] == "-include" && i + 1 < rule.size())
+            args << rule[i] << rule[++i];
+    }
     for (const std::string &f : tc.extraFlags)
         args << QString::fromStdString(f);
     args << sources;
     const QFileInfo out(QString::fromStdString(request.output));
     QDir().mkpath(out.absolutePath());
     args << "-o" << out.absoluteFilePath() << "-lm";
+    if (!myRio.isEmpty())
+        args << "-ldl";   // NI's NiFpga.c loads the FPGA interface library at run time
 
     result.command.push_back(tc.compiler);
     for (const QString &a : args)

@@ -8,6 +8,8 @@
 #include <QStandardPaths>
 
 #include <fstream>
+
+#include "ks/student_flags.h"
 #include <set>
 #include <sstream>
 
@@ -49,7 +51,10 @@ std::vector<std::string> splitFlags(const QString &flags)
 
 std::vector<std::string> myRioTargetFlags()
 {
-    return {"-march=armv7-a", "-mtune=cortex-a9", "-mfpu=vfpv3", "-mfloat-abi=softfp"};
+    std::vector<std::string> out;
+    for (const QString &f : QString(KS_ARM_C_FLAGS).split(' ', Qt::SkipEmptyParts))
+        out.push_back(f.toStdString());
+    return out;
 }
 
 std::vector<Toolchain> detectToolchains()

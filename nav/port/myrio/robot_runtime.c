@@ -19,7 +19,7 @@
 #define KS_ROBOT_FAULT_LOG_INTERVAL_MS 2000
 
 static const char g_help[] =
-    "Usage: kobuki-robot [--serial PATH] [--period-ms N] [--verbose] [--help]\n"
+    "Usage: kobuki-robot [--serial PATH] [--period-ms N] [--verbose] [--stop-only] [--help]\n"
     "\n"
     "Runs a Kobuki controller (KobukiNavigationStatechart) on the myRIO: reads the Kobuki's\n"
     "feedback from the serial port, calls the controller every control period with the course's\n"
@@ -32,6 +32,7 @@ static const char g_help[] =
     "                   NI-VISA calls ASRL2::INSTR, which the course uses); 115200 8N1 raw\n"
     "  --period-ms N    control period in ms, 10..1000 (default 80, as the course's loop)\n"
     "  --verbose        log one line per control period (inputs, outputs, command)\n"
+    "  --stop-only      send a zero-speed command and exit (the e-stop after a SIGKILL)\n"
     "  --help           show this text\n"
     "\n"
     "It stops on SIGINT, SIGTERM or SIGHUP, on a serial error, or when no valid feedback\n"
@@ -66,10 +67,13 @@ int ks_robot_parse_args(int argc, char **argv, KsRobotOptions *opt, char *err, s
     opt->period_ms = KS_ROBOT_PERIOD_MS;
     opt->verbose = 0;
     opt->help = 0;
+    opt->stop_only = 0;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             opt->help = 1;
+        } else if (strcmp(a, "--stop-only") == 0) {
+            opt->stop_only = 1;
         } else if (strcmp(a, "--verbose") == 0 || strcmp(a, "-v") == 0) {
             opt->verbose = 1;
         } else if (strcmp(a, "--serial") == 0 || strncmp(a, "--serial=", 9) == 0) {
@@ -307,6 +311,29 @@ int ks_robot_run(const KsRobotOptions *opt, KsControllerFn controller)
     return exit_code;
 }
 
+int ks_robot_stop_only(const KsRobotOptions *opt)
+{
+    char err[256];
+    int i;
+    int fd = ks_serial_open(opt->serial_path, err, sizeof(err));
+    if (fd < 0) {
+        fprintf(stderr, "kobuki-robot: %s\n", err);
+        return KS_ROBOT_EXIT_SERIAL_OPEN;
+    }
+    for (i = 0; i < 3; i++) {   /* a few times: a frame may be cut by a resync on the Kobuki's side */
+        if (send_base_control(fd, 0, 0) != 0) {
+            fprintf(stderr, "kobuki-robot: cannot write the zero-speed command to %s: %s\n",
+                    opt->serial_path, strerror(errno));
+            close(fd);
+            return KS_ROBOT_EXIT_SERIAL_IO;
+        }
+    }
+    ks_serial_drain(fd);
+    close(fd);
+    printf("kobuki-robot: sent a zero-speed command on %s\n", opt->serial_path);
+    return KS_ROBOT_EXIT_STOPPED;
+}
+
 int ks_robot_main(int argc, char **argv, KsControllerFn controller)
 {
     KsRobotOptions opt;
@@ -320,5 +347,7 @@ int ks_robot_main(int argc, char **argv, KsControllerFn controller)
         fputs(g_help, stdout);
         return 0;
     }
+    if (opt.stop_only)
+        return ks_robot_stop_only(&opt);
     return ks_robot_run(&opt, controller);
 }

@@ -34,6 +34,7 @@ typedef struct KsRobotOptions {
     int period_ms;                   /**< --period-ms N, 10..1000, default 80 */
     int verbose;                     /**< --verbose: one log line per control period */
     int help;                        /**< --help was given */
+    int stop_only;                   /**< --stop-only: send one zero-speed command and exit (e-stop helper) */
 } KsRobotOptions;
 
 /**
@@ -50,6 +51,13 @@ const char *ks_robot_help_text(void);
  * base-control command before returning one of the KS_ROBOT_EXIT_* codes.
  */
 int ks_robot_run(const KsRobotOptions *opt, KsControllerFn controller);
+
+/**
+ * The e-stop helper (--stop-only): opens the serial device, sends a zero-speed base-control
+ * command a few times, waits until it is transmitted and returns 0 (or KS_ROBOT_EXIT_SERIAL_*).
+ * Kobuki Studio runs it after SIGKILL, when the killed program could not stop the wheels itself.
+ */
+int ks_robot_stop_only(const KsRobotOptions *opt);
 
 /** Parses the command line and runs; what main() of kobuki-robot does. */
 int ks_robot_main(int argc, char **argv, KsControllerFn controller);

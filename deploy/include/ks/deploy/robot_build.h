@@ -17,7 +17,8 @@ struct RobotBuildRequest {
     std::string navDir;       ///< nav runtime folder; empty = findNavRuntime()
     /** Other .c files of the student's folder that do not define the statechart are compiled too. */
     bool includeSiblings = true;
-    /** Optional NI myRIO C library folder (MyRio.c, NiFpga.c, ...): compiled in instead of the stubs. */
+    /** Optional NI "C Support for myRIO" folder (MyRio.h, MyRio.c, NiFpga.c): compiled in
+     *  instead of the stubs, so the accelerometer and LEDs work on the robot. */
     std::string myRioLibraryDir;
     int timeout_ms = 120000;  ///< compiler time limit
 };
@@ -39,13 +40,17 @@ struct RobotBuildResult {
  */
 std::string findNavRuntime();
 
-/** The nav sources linked into the robot binary: the .c files of src/, port/myrio/, compat/ (sorted). */
-std::vector<std::string> navRuntimeSources(const std::string &navDir);
+/**
+ * The nav sources linked into the robot binary: the .c files of src/, port/myrio/ and compat/.
+ * Hardware hooks come in two flavours: *_stub.c by default, *_ni.c (and no compat/ stubs) with
+ * NI's myRIO library.
+ */
+std::vector<std::string> navRuntimeSources(const std::string &navDir, bool withNiLibrary = false);
 
 /**
- * Compiles directly with the toolchain: -std=gnu11 -O2 + myRioTargetFlags() -static, the student
- * rules (-include stdint.h -include stdbool.h, the student's folder first on the include path) and
- * links -lm. Never throws; compile errors come back as CompileFailed with parsed messages.
+ * Compiles directly with the toolchain: nav's student rule (KS_STUDENT_C_FLAGS: -std=gnu99
+ * -include stdint.h -include stdbool.h), -O2, myRioTargetFlags() and -static, the student's folder
+ * first on the include path, and links -lm. Never throws; compile errors come back as CompileFailed with parsed messages.
  */
 RobotBuildResult buildRobot(const RobotBuildRequest &request);
 
