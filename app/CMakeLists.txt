@@ -12,7 +12,7 @@ add_library(ks_app_cli STATIC
 add_library(ks::app_cli ALIAS ks_app_cli)
 target_include_directories(ks_app_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(ks_app_cli PUBLIC cxx_std_20)
-target_link_libraries(ks_app_cli PUBLIC ks::sim ks::deploy)
+target_link_libraries(ks_app_cli PUBLIC ks::sim ks::deploy ks::virtual_kobuki)
 target_compile_definitions(ks_app_cli PRIVATE KS_VERSION="${PROJECT_VERSION}")
 ks_set_warnings(ks_app_cli)
 

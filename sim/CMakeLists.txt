@@ -17,3 +17,8 @@ target_compile_features(ks_sim PUBLIC cxx_std_20)
 target_link_libraries(ks_sim PUBLIC ks::nav PRIVATE box2d::box2d Eigen3::Eigen)
 target_compile_definitions(ks_sim PRIVATE KS_SOURCE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 ks_set_warnings(ks_sim)
+
+# Hardware in the loop: the virtual Kobuki (POSIX pty) for kobuki-robot and deploy.
+if(NOT WIN32)
+  add_subdirectory(src/virtual_kobuki)
+endif()

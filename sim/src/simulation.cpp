@@ -573,6 +573,49 @@ struct Simulation::Impl {
         last = row;
         return last;
     }
+
+    // ---- hardware in the loop: base-control commands from outside, no controller call ----
+
+    KsBaseControl external{0, 0};
+
+    void applyBaseControl(KsBaseControl cmd)
+    {
+        external = cmd;
+        double l_mm_s = 0.0, r_mm_s = 0.0;
+        ks_drive_to_wheels(cmd, &l_mm_s, &r_mm_s);
+        targetL = std::clamp(l_mm_s / 1000.0, -P.maxWheelSpeed_m_s, P.maxWheelSpeed_m_s);
+        targetR = std::clamp(r_mm_s / 1000.0, -P.maxWheelSpeed_m_s, P.maxWheelSpeed_m_s);
+    }
+
+    const TraceRow &stepPacket()
+    {
+        TraceRow row{};
+        row.tick = ticks;
+        while (t_us < nextPacket_us) {
+            const int64_t h = std::min(step_us, nextPacket_us - t_us);
+            physicsStep(static_cast<double>(h) / 1e6);
+            t_us += h;
+        }
+        samplePacket();
+        nextPacket_us += kPacketPeriod_us;
+        row.t_s = static_cast<double>(t_us) / 1e6;
+        row.sensors = packet;
+        row.contactObstacle = packetContact;
+        row.baseSpeed_mm_s = external.speed_mm_s;
+        row.baseRadius_mm = external.radius_mm;
+        double l_mm_s = 0.0, r_mm_s = 0.0;
+        ks_drive_to_wheels(external, &l_mm_s, &r_mm_s);
+        row.leftCmd_mm_s = static_cast<int16_t>(std::lround(l_mm_s));
+        row.rightCmd_mm_s = static_cast<int16_t>(std::lround(r_mm_s));
+        row.accel = accelerometer();   // raw (unfiltered): what the myRIO's sensor reads
+        fillPose(row);
+        row.events = eventsOf(row.sensors, last.sensors);
+        if (fell)
+            row.events |= kEventFell;
+        ++ticks;
+        last = row;
+        return last;
+    }
 };
 
 Simulation::Simulation(const WorldDef &world, const SimConfig &config, KsControllerFn controller)
@@ -633,5 +676,9 @@ void Simulation::draw(DebugDraw &draw) const
     }
     drawRobot(m_impl->P, m_impl->last, draw);
 }
+
+void Simulation::applyBaseControl(KsBaseControl cmd) { m_impl->applyBaseControl(cmd); }
+
+const TraceRow &Simulation::stepPacket() { return m_impl->stepPacket(); }
 
 } // namespace ks::sim

@@ -35,6 +35,7 @@ double controlPeriod(KsProfile profile);
  */
 class Simulation {
 public:
+    /** controller may be null for hardware in the loop (applyBaseControl + stepPacket only). */
     Simulation(const WorldDef &world, const SimConfig &config, KsControllerFn controller);
     ~Simulation();
     Simulation(const Simulation &) = delete;
@@ -66,6 +67,19 @@ public:
 
     /** True once the robot's centre went beyond a floor edge (it no longer moves). */
     bool fell() const;
+
+    // Hardware in the loop (the virtual Kobuki): commands come from outside, e.g. kobuki-robot
+    // over a pty. Construct with a null controller and use these two instead of tick().
+
+    /** What the Kobuki's firmware received: the wheels follow it from now on (until the next). */
+    void applyBaseControl(KsBaseControl cmd);
+
+    /**
+     * Advances the physics to the next 20 ms feedback packet without calling a controller and
+     * returns a row for it: true pose, the new packet, the applied command (baseSpeed/baseRadius,
+     * and the wheel speeds it means in left/rightCmd), the raw accelerometer. tick counts packets.
+     */
+    const TraceRow &stepPacket();
 
 private:
     struct Impl;
