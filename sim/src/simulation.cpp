@@ -607,7 +607,6 @@ struct Simulation::Impl {
         ks_drive_to_wheels(external, &l_mm_s, &r_mm_s);
         row.leftCmd_mm_s = static_cast<int16_t>(std::lround(l_mm_s));
         row.rightCmd_mm_s = static_cast<int16_t>(std::lround(r_mm_s));
-        row.accel = accelerometer();   // raw (unfiltered): what the myRIO's sensor reads
         fillPose(row);
         row.events = eventsOf(row.sensors, last.sensors);
         if (fell)

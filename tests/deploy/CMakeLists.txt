@@ -7,3 +7,15 @@ ks_set_warnings(ks_test_sshd)
 ks_add_gtest(ks_deploy_tests
   SOURCES ssh_test.cpp deployer_test.cpp toolchain_test.cpp
   LIBS ks::deploy ks_test_sshd)
+
+# Hardware in the loop: the virtual Kobuki with the real kobuki-robot (host, and ARM under qemu
+# deployed through the loopback sshd by the real kobuki-studio binary).
+if(TARGET ks_virtual_kobuki AND TARGET kobuki-robot)
+  ks_add_gtest(ks_deploy_hil_tests
+    SOURCES virtual_kobuki_test.cpp deploy_hil_test.cpp ${PROJECT_SOURCE_DIR}/resources/controllers/template.c
+    LIBS ks::virtual_kobuki ks::deploy ks_test_sshd)
+  target_compile_definitions(ks_deploy_hil_tests PRIVATE
+    KS_HOST_ROBOT="$<TARGET_FILE:kobuki-robot>"
+    KS_STUDIO="$<TARGET_FILE:kobuki-studio>")
+  add_dependencies(ks_deploy_hil_tests kobuki-robot kobuki-studio)
+endif()

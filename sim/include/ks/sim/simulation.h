@@ -77,7 +77,8 @@ public:
     /**
      * Advances the physics to the next 20 ms feedback packet without calling a controller and
      * returns a row for it: true pose, the new packet, the applied command (baseSpeed/baseRadius,
-     * and the wheel speeds it means in left/rightCmd), the raw accelerometer. tick counts packets.
+     * and the wheel speeds it means in left/rightCmd). tick counts packets. The accelerometer is
+     * the myRIO's, not the Kobuki's: it is not part of the packet and not sampled here.
      */
     const TraceRow &stepPacket();
 
