@@ -18,6 +18,9 @@ target_link_libraries(ks_sim PUBLIC ks::nav PRIVATE box2d::box2d Eigen3::Eigen)
 target_compile_definitions(ks_sim PRIVATE KS_SOURCE_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 ks_set_warnings(ks_sim)
 
+add_subdirectory(src/isolation)
+add_subdirectory(worker)
+
 # Hardware in the loop: the virtual Kobuki (POSIX pty) for kobuki-robot and deploy.
 if(NOT WIN32)
   add_subdirectory(src/virtual_kobuki)
