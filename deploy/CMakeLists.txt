@@ -14,6 +14,8 @@ add_library(ks_deploy STATIC
   src/ssh_keys.cpp
   src/ssh_session.cpp
   src/deployer.cpp
+  src/deploy_job.cpp
+  include/ks/deploy/deploy_job.h
 )
 add_library(ks::deploy ALIAS ks_deploy)
 target_include_directories(ks_deploy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -23,7 +25,7 @@ target_compile_features(ks_deploy PUBLIC cxx_std_20)
 target_include_directories(ks_deploy PRIVATE $<TARGET_PROPERTY:ks_nav,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(ks_deploy PUBLIC Qt6::Core PRIVATE ssh)
 target_compile_definitions(ks_deploy PRIVATE KS_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}/nav")
-set_target_properties(ks_deploy PROPERTIES AUTOMOC OFF)
+set_target_properties(ks_deploy PROPERTIES AUTOMOC ON)   # DeployJob's signals
 ks_set_warnings(ks_deploy)
 
 # An installed kobuki-studio finds the robot runtime's sources in share/kobuki-studio/nav.

@@ -1,6 +1,10 @@
 // The deploy sequence over one SSH session: pre-flight, SFTP upload, background start, log, stop, e-stop.
 #include "ks/deploy/deployer.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
 #include <QElapsedTimer>
 #include <QFileInfo>
 
@@ -230,6 +234,8 @@ Status Deployer::startScript(bool stopPrevious)
     if (stopPrevious)
         script += "stop_ours " + std::to_string(std::max(1, m_options.stopTimeout_ms / 50)) +
                   " >/dev/null; [ $? = 5 ] && kill -KILL \"$pid\"\n";
+    // Remember how to reach the Kobuki for a later e-stop from a session that lacks the settings.
+    script += "printf '%s\\n' " + shellQuote(programCommand({"--stop-only"})) + " > \"$PROG.estop.sh\"\n";
     script += "nohup " + programCommand({}) + " > " + log + " 2>&1 < /dev/null &\n"
                          "pid=$!\necho $pid > " + pidFile + "\necho $pid\n";
     if (m_options.startupCheck_ms > 0)
@@ -362,12 +368,16 @@ Status Deployer::emergencyStop()
     if (Status st = open(); !st)
         return st;
     ExecResult r;
+    // Without serial/prefix settings, use the helper command recorded when the program started.
+    std::string helper = programCommand({"--stop-only"});
+    if (m_options.serialDevice.empty() && m_options.runPrefix.empty())
+        helper = "if [ -f \"$PROG.estop.sh\" ]; then sh \"$PROG.estop.sh\"; else " + helper + "; fi";
     std::string script = "if [ -f \"$PROG.pid\" ]; then read -r pid < \"$PROG.pid\"\n"
                          "  if ours \"$pid\"; then kill -KILL \"$pid\"; i=0\n"
                          "    while alive \"$pid\" && [ $i -lt 40 ]; do nap; i=$((i+1)); done\n"
                          "  fi\n  rm -f \"$PROG.pid\"\nfi\n"
-                         "[ -x ./\"$PROG\" ] || exit 4\n" +
-                         programCommand({"--stop-only"}) + " > \"$PROG.estop.log\" 2>&1 < /dev/null\n"
+                         "[ -x ./\"$PROG\" ] || exit 4\n" + helper +
+                         " > \"$PROG.estop.log\" 2>&1 < /dev/null\n"
                          "rc=$?\ncat \"$PROG.estop.log\"\nexit $rc\n";
     if (Status st = run(script, r, 15000); !st)
         return st;

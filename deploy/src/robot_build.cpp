@@ -234,8 +234,10 @@ RobotBuildResult buildRobot(const RobotBuildRequest &request)
         args << "-I" + d;
     const QStringList rule = QString(KS_STUDENT_C_FLAGS).split(' ', Qt::SkipEmptyParts);
     for (int i = 0; i < rule.size(); ++i) {
-        if (rule[i] == "-include" && i + 1 < rule.size())
-            args << rule[i] << rule[++i];
+        if (rule[i] == "-include" && i + 1 < rule.size()) {
+            args << rule[i] << rule[i + 1];
+            ++i;
+        }
     }
     for (const std::string &f : tc.extraFlags)
         args << QString::fromStdString(f);

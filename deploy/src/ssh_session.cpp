@@ -4,6 +4,8 @@
 #include <libssh/libssh.h>
 #include <libssh/sftp.h>
 
+#include <cstdio>
+
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>

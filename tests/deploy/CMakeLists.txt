@@ -5,7 +5,7 @@ target_link_libraries(ks_test_sshd PUBLIC Qt6::Core)
 ks_set_warnings(ks_test_sshd)
 
 ks_add_gtest(ks_deploy_tests
-  SOURCES ssh_test.cpp deployer_test.cpp toolchain_test.cpp
+  SOURCES ssh_test.cpp deployer_test.cpp deploy_job_test.cpp toolchain_test.cpp
   LIBS ks::deploy ks_test_sshd)
 
 # Hardware in the loop: the virtual Kobuki with the real kobuki-robot (host, and ARM under qemu

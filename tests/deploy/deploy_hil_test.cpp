@@ -116,11 +116,8 @@ TEST_F(DeployHilTest, EmergencyStopKillsTheProgramAndStillSendsZeroSpeed)
     ASSERT_TRUE(waitFor([&] { return vk.vk.latestCommand().speed_mm_s != 0; }, 6))
         << "the robot must be driving before the e-stop";
 
-    ASSERT_EQ(deploy({"--estop", "--run-prefix", "qemu-arm -cpu cortex-a9", "--serial",
-                      QString::fromStdString(link)},
-                     out),
-              0)
-        << "e-stop must succeed:\n" << out;
+    // A separate command without --serial/--run-prefix: the target remembers how it was started.
+    ASSERT_EQ(deploy({"--estop"}, out), 0) << "e-stop must succeed:\n" << out;
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     ASSERT_TRUE(vk.finish()) << vk.error();
     const auto &cmds = vk.vk.commands();

@@ -15,15 +15,6 @@ using ks::test::LoopbackSshd;
 
 namespace {
 
-// Behaves like kobuki-robot for the deployer: prints, stops on SIGTERM, has --stop-only.
-const char *kFakeRobot = R"(#!/bin/sh
-if [ "$1" = "--stop-only" ]; then echo "zero speed sent on $3"; exit 0; fi
-trap 'echo "SIGTERM: wheels zeroed"; exit 0' TERM
-echo "robot started: $*"
-i=0
-while true; do echo "tick $i"; i=$((i+1)); sleep 0.05; done
-)";
-
 class DeployerTest : public ::testing::Test {
 protected:
     void SetUp() override
@@ -32,7 +23,7 @@ protected:
         program = sshd.dir() + "/local-robot";
         QFile f(QString::fromStdString(program));
         f.open(QIODevice::WriteOnly);
-        f.write(kFakeRobot);
+        f.write(ks::test::fakeRobotScript());
     }
 
     DeployOptions options()

@@ -59,6 +59,16 @@ bool canConnect(int port)
 
 } // namespace
 
+const char *fakeRobotScript()
+{
+    return "#!/bin/sh\n"
+           "if [ \"$1\" = \"--stop-only\" ]; then echo \"zero speed sent on $3\"; exit 0; fi\n"
+           "trap 'echo \"SIGTERM: wheels zeroed\"; exit 0' TERM\n"
+           "echo \"robot started: $*\"\n"
+           "i=0\n"
+           "while true; do echo \"tick $i\"; i=$((i+1)); sleep 0.05; done\n";
+}
+
 int closedLoopbackPort()
 {
     int fd = bindLoopback(0);

@@ -41,6 +41,9 @@ private:
     std::string m_error;
 };
 
+/** A stand-in for kobuki-robot (shell script): prints ticks, stops on SIGTERM, has --stop-only. */
+const char *fakeRobotScript();
+
 /** A loopback port on which nothing listens (bound, then closed). */
 int closedLoopbackPort();
 

@@ -78,6 +78,7 @@ public:
     /**
      * E-stop: SIGKILL at once, then run the program's "--stop-only" mode, which sends a zero
      * base-control command on the serial device, so the wheels stop even if the controller hung.
+     * Without serialDevice/runPrefix settings it uses the helper command recorded at start.
      */
     Status emergencyStop();
     /** Whether the instance this deployer (or an earlier one, by PID file) started is running. */
