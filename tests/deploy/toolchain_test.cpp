@@ -183,3 +183,37 @@ TEST(RobotBuild, BadInputsAreExplained)
     req.navDir = KS_TEST_SOURCE_DIR "/nav";
     EXPECT_EQ(buildRobot(req).status.kind, ErrorKind::Toolchain);
 }
+
+TEST(RobotBuild, NiMyRioLibraryReplacesTheStubsAndTheStubHooks)
+{
+    // A stand-in for NI's "C Support for myRIO" folder, made from nav's compat headers.
+    QTemporaryDir ni;
+    const QString compat = QStringLiteral(KS_TEST_SOURCE_DIR) + "/nav/compat";
+    for (const char *h : {"MyRio.h", "MyRio1900.h", "NiFpga.h"})
+        ASSERT_TRUE(QFile::copy(compat + "/" + h, ni.path() + "/" + h));
+    ASSERT_TRUE(QFile::copy(compat + "/nifpga_stub.c", ni.path() + "/MyRio.c"));
+    writeController(ni.path(), "NiFpga.c", "/* NI's FPGA interface would be here */\n");
+    QTemporaryDir student;
+    RobotBuildRequest req;
+    req.controller = writeController(student.path(), "ctl.c",
+                                     QByteArray(kGoodController).replace("#include \"filter.h\"\n", "")
+                                         .replace("half(maxWheelSpeed)", "maxWheelSpeed"));
+    req.output = (student.path() + "/robot").toStdString();
+    req.myRioLibraryDir = ni.path().toStdString();
+    RobotBuildResult r = buildRobot(req);
+    ASSERT_TRUE(r.status.ok()) << r.status.describe() << "\n" << r.compilerOutput;
+    auto has = [&](const char *part) {
+        return std::any_of(r.sources.begin(), r.sources.end(),
+                           [&](const std::string &s) { return s.find(part) != std::string::npos; });
+    };
+    EXPECT_TRUE(has("myrio_hooks_ni.c")) << "with NI's library the real hardware hooks are built";
+    EXPECT_FALSE(has("myrio_hooks_stub.c")) << "and the stub hooks are not";
+    EXPECT_FALSE(has("nav/compat/")) << "NI's MyRio.c replaces nav's stand-ins";
+    EXPECT_TRUE(has((ni.path() + "/MyRio.c").toStdString().c_str()));
+
+    req.myRioLibraryDir = student.path().toStdString();
+    r = buildRobot(req);
+    EXPECT_EQ(r.status.kind, ErrorKind::LocalFile);
+    EXPECT_NE(r.status.message.find("MyRio.h"), std::string::npos)
+        << "a wrong NI folder names the missing file: " << r.status.message;
+}
