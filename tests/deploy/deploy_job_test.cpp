@@ -8,7 +8,7 @@
 #include <QTimer>
 
 #include "ks/deploy/deploy_job.h"
-#include "loopback_sshd.h"
+#include "loopback_target.h"
 
 using namespace ks::deploy;
 
@@ -62,13 +62,8 @@ TEST(DeployJob, PanelFlowUnknownHostKeyThenDeployLogAndStopOnAWorkerThread)
         f.open(QIODevice::WriteOnly);
         f.write(ks::test::fakeRobotScript());
     }
-    DeployOptions o;
-    o.target.host = "127.0.0.1";
-    o.target.port = sshd.port();
-    o.target.user = "root";
-    o.target.identityFile = sshd.identity();
-    o.target.knownHostsFile = sshd.dir() + "/panel_known_hosts";   // empty: first contact
-    o.remoteDir = sshd.dir() + "/remote";
+    // An empty known_hosts: the panel's first contact with this target.
+    DeployOptions o = ks::test::loopbackDeployOptions(sshd, sshd.dir() + "/panel_known_hosts");
 
     QThread worker;
     auto *job = new DeployJob(o);

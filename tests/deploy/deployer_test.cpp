@@ -8,7 +8,7 @@
 
 #include "ks/deploy/deployer.h"
 #include "ks/deploy/ssh_keys.h"
-#include "loopback_sshd.h"
+#include "loopback_target.h"
 
 using namespace ks::deploy;
 using ks::test::LoopbackSshd;
@@ -28,13 +28,7 @@ protected:
 
     DeployOptions options()
     {
-        DeployOptions o;
-        o.target.host = "127.0.0.1";
-        o.target.port = sshd.port();
-        o.target.user = "root";
-        o.target.identityFile = sshd.identity();
-        o.target.knownHostsFile = sshd.writeKnownHosts();
-        o.remoteDir = sshd.dir() + "/remote";
+        DeployOptions o = ks::test::loopbackDeployOptions(sshd);
         o.serialDevice = "/dev/ttyFAKE";
         return o;
     }

@@ -13,7 +13,7 @@
 #include "ks/deploy/deployer.h"
 #include "ks/deploy/robot_build.h"
 #include "hil_helpers.h"
-#include "loopback_sshd.h"
+#include "loopback_target.h"
 
 using namespace ks::deploy;
 
@@ -41,13 +41,7 @@ int main(int argc, char **argv)
         script += QByteArray(700 * 1024 - script.size(), '#');
         f.write(script);
     }
-    DeployOptions o;
-    o.target.host = "127.0.0.1";
-    o.target.port = sshd.port();
-    o.target.user = "root";
-    o.target.identityFile = sshd.identity();
-    o.target.knownHostsFile = sshd.writeKnownHosts();
-    o.remoteDir = sshd.dir() + "/remote";
+    DeployOptions o = ks::test::loopbackDeployOptions(sshd);
     std::printf("%-4s %8s %8s %8s %8s %8s %8s  (s, binary %lld KiB)\n", "run", "connect", "login",
                 "preflt", "upload", "start", "total",
                 (long long)(QFile(QString::fromStdString(binary)).size() / 1024));
