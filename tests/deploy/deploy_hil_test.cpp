@@ -133,3 +133,28 @@ TEST_F(DeployHilTest, EmergencyStopKillsTheProgramAndStillSendsZeroSpeed)
     EXPECT_EQ(log.find("stopped by SIGTERM"), std::string::npos)
         << "the e-stop must not rely on the program's own shutdown:\n" << log;
 }
+
+TEST(DeployCli, UnknownHostKeyIsRefusedWithTheFingerprintAndForgettingIsGuarded)
+{
+    LoopbackSshd sshd;
+    ASSERT_EQ(sshd.error(), "");
+    const QString kh = QString::fromStdString(sshd.dir() + "/cli_known_hosts");
+    const QStringList target{"deploy", "--host", "127.0.0.1", "--port", QString::number(sshd.port()),
+                             "--user", "root", "--identity", QString::fromStdString(sshd.identity()),
+                             "--known-hosts", kh, "--list-serial"};
+    int rc = 0;
+    std::string out = ks::test::runProgram(KS_STUDIO, target, &rc);
+    EXPECT_EQ(rc, 2) << "an unknown host must be refused:\n" << out;
+    EXPECT_NE(out.find("fingerprint: " + sshd.hostFingerprint()), std::string::npos)
+        << "the CLI prints the SHA256 fingerprint to compare:\n" << out;
+    EXPECT_NE(out.find("--accept-new-host-key"), std::string::npos) << out;
+
+    out = ks::test::runProgram(KS_STUDIO, target + QStringList{"--accept-new-host-key"}, &rc);
+    EXPECT_EQ(rc, 0) << out;
+    out = ks::test::runProgram(KS_STUDIO, target, &rc);
+    EXPECT_EQ(rc, 0) << "once accepted, the key is trusted:\n" << out;
+
+    out = ks::test::runProgram(KS_STUDIO, target + QStringList{"--forget-host-key"}, &rc);
+    EXPECT_EQ(rc, 2) << "a key that did not change must not be forgotten:\n" << out;
+    EXPECT_NE(out.find("not forgetting"), std::string::npos) << out;
+}

@@ -1,6 +1,8 @@
 // The virtual Kobuki with the real kobuki-robot (host build) on a pty, and against the in-process sim.
 #include <gtest/gtest.h>
 
+#include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -150,4 +152,43 @@ TEST(VirtualKobuki, TraceMatchesTheInProcessSimulationUpToSerialTiming)
     EXPECT_GT(travelled, 0.3) << "the comparison needs a robot that drives and turns";
     EXPECT_LT(maxDiff, 0.05) << "the serial link must change the path only by its timing (< 5 cm)";
     EXPECT_LT(yawDiff, 8.0);
+}
+
+TEST(VirtualKobukiCli, CommandWritesTraceAndCommandsAndEndsOnSigterm)
+{
+    QTemporaryDir dir;
+    const QString link = dir.path() + "/kobuki", trace = dir.path() + "/trace.csv",
+                  cmds = dir.path() + "/cmds.csv";
+    QProcess vk;
+    vk.setProcessChannelMode(QProcess::MergedChannels);
+    vk.start(KS_STUDIO, {"virtual-kobuki", "--link", link, "--press", "B0@0.5", "--trace", trace,
+                         "--commands", cmds, "--max-wait", "20"});
+    ASSERT_TRUE(vk.waitForStarted(5000));
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(link); }, 10)) << "the pty link must appear";
+    QProcess robot;
+    robot.start(KS_HOST_ROBOT, {"--serial", link});
+    ASSERT_TRUE(robot.waitForStarted(5000));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+    robot.terminate();
+    ASSERT_TRUE(robot.waitForFinished(5000));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    vk.terminate();   // SIGTERM: the virtual Kobuki ends and writes its files
+    ASSERT_TRUE(vk.waitForFinished(5000));
+    const std::string out = vk.readAll().toStdString();
+    EXPECT_EQ(vk.exitCode(), 0) << out;
+    EXPECT_NE(out.find("last: speed 0 mm/s radius 0 mm"), std::string::npos)
+        << "the summary names the last command, zero after the robot's SIGTERM:\n" << out;
+    QFile t(trace), c(cmds);
+    ASSERT_TRUE(t.open(QIODevice::ReadOnly)) << "--trace must be written";
+    ASSERT_TRUE(c.open(QIODevice::ReadOnly)) << "--commands must be written";
+    const QList<QByteArray> rows = t.readAll().trimmed().split('\n');
+    EXPECT_GT(rows.size(), 100) << "about 50 rows per second of the run";
+    const QList<QByteArray> lines = c.readAll().trimmed().split('\n');
+    ASSERT_GT(lines.size(), 10);
+    EXPECT_EQ(lines.front(), "t_s,speed_mm_s,radius_mm");
+    EXPECT_TRUE(lines.back().endsWith(",0,0")) << lines.back().toStdString();
+    bool drove = false;
+    for (const QByteArray &l : lines)
+        drove = drove || l.endsWith(",100,0");
+    EXPECT_TRUE(drove) << "after Play at 0.5 s the template drives at 100 mm/s";
 }
