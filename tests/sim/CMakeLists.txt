@@ -24,3 +24,5 @@ target_include_directories(ks_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
 # Student code isolation (its own sub-folder, owned by the isolation part).
 add_subdirectory(isolation)
+# The debugger core (its own sub-folder, owned by the debug part).
+add_subdirectory(debug)

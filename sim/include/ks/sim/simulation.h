@@ -68,6 +68,14 @@ public:
     /** True once the robot's centre went beyond a floor edge (it no longer moves). */
     bool fell() const;
 
+    /** Work counters, for benchmarks. */
+    struct Stats {
+        uint64_t physicsSteps = 0;   ///< all physics steps
+        uint64_t box2dSteps = 0;     ///< steps that ran Box2D (near obstacles or a moving one)
+        uint64_t packets = 0;        ///< 50 Hz sensor packets sampled
+    };
+    Stats stats() const;
+
     // Hardware in the loop (the virtual Kobuki): commands come from outside, e.g. kobuki-robot
     // over a pty. Construct with a null controller and use these two instead of tick().
 
