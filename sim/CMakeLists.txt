@@ -38,3 +38,7 @@ target_link_libraries(ks_sim PRIVATE ${CMAKE_DL_LIBS})
 
 # Grading: monitors, suites, reports (sources listed in src/grading/CMakeLists.txt).
 add_subdirectory(src/grading)
+# Hardware in the loop: the virtual Kobuki (POSIX pty) for kobuki-robot and deploy.
+if(NOT WIN32)
+  add_subdirectory(src/virtual_kobuki)
+endif()

@@ -1,0 +1,57 @@
+// ks/deploy/robot_build.h - build a student controller + the nav robot runtime into a static ARM binary.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ks/deploy/status.h"
+#include "ks/deploy/toolchain.h"
+
+namespace ks::deploy {
+
+/** What to build. */
+struct RobotBuildRequest {
+    std::string controller;   ///< the student's .c that defines KobukiNavigationStatechart
+    std::string output;       ///< binary to write
+    Toolchain toolchain;      ///< invalid = defaultToolchain()
+    std::string navDir;       ///< nav runtime folder; empty = findNavRuntime()
+    /** Other .c files of the student's folder that do not define the statechart are compiled too. */
+    bool includeSiblings = true;
+    /** Optional NI "C Support for myRIO" folder (MyRio.h, MyRio.c, NiFpga.c): compiled in
+     *  instead of the stubs, so the accelerometer and LEDs work on the robot. */
+    std::string myRioLibraryDir;
+    int timeout_ms = 120000;  ///< compiler time limit
+};
+
+/** What the build did. */
+struct RobotBuildResult {
+    Status status;
+    std::vector<CompilerMessage> messages;   ///< parsed diagnostics (errors and warnings)
+    std::string compilerOutput;              ///< raw compiler output
+    std::vector<std::string> command;        ///< argv of the compiler call
+    std::vector<std::string> sources;        ///< every .c compiled
+    double elapsed_s = 0.0;
+};
+
+/**
+ * The nav runtime's folder (with include/, src/, port/myrio/, compat/): env KS_NAV_DIR, else an
+ * installed <prefix>/share/kobuki-studio/nav next to the executable, else the source tree.
+ * Empty when none has include/ks/loop.h.
+ */
+std::string findNavRuntime();
+
+/**
+ * The nav sources linked into the robot binary: the .c files of src/, port/myrio/ and compat/.
+ * Hardware hooks come in two flavours: *_stub.c by default, *_ni.c (and no compat/ stubs) with
+ * NI's myRIO library.
+ */
+std::vector<std::string> navRuntimeSources(const std::string &navDir, bool withNiLibrary = false);
+
+/**
+ * Compiles directly with the toolchain: nav's student rule (KS_STUDENT_C_FLAGS: -std=gnu99
+ * -include stdint.h -include stdbool.h), -O2, myRioTargetFlags() and -static, the student's folder
+ * first on the include path, and links -lm. Never throws; compile errors come back as CompileFailed with parsed messages.
+ */
+RobotBuildResult buildRobot(const RobotBuildRequest &request);
+
+} // namespace ks::deploy
