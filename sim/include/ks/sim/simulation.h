@@ -8,12 +8,11 @@
 extern "C" {
 #include "ks/loop.h"
 }
+#include "ks/sim/debug_draw.h"
 #include "ks/sim/trace.h"
 #include "ks/sim/world.h"
 
 namespace ks::sim {
-
-class DebugDraw;
 
 /** How a run is set up (everything that, with the world and the controller, fixes the trace). */
 struct SimConfig {
