@@ -94,6 +94,7 @@ struct Simulation::Impl {
     double yawStart = 0.0;
     double stallL_s = 0.0, stallR_s = 0.0;
     double loadL = 0.0, loadR = 0.0;           // 0..1, share of stall current
+    double slopeLoad = 0.0;                    // 0..1, from gravity along the heading
     double zPrev = 0.0;
     bool fell = false;
     bool dropL = false, dropR = false;
@@ -238,23 +239,31 @@ struct Simulation::Impl {
         b2PolygonShape poly;
         b2CircleShape circle;
         double area = 0.0;
+        // Worlds built in code skip the loader's checks: keep every shape at least 1 mm across.
+        constexpr double kMin_m = 0.001;
         if (o.kind == ShapeKind::Box) {
-            poly.SetAsBox(static_cast<float>(o.size.x / 2), static_cast<float>(o.size.y / 2));
+            const double sx = std::max(o.size.x, kMin_m), sy = std::max(o.size.y, kMin_m);
+            poly.SetAsBox(static_cast<float>(sx / 2), static_cast<float>(sy / 2));
             fd.shape = &poly;
-            area = o.size.x * o.size.y;
+            area = sx * sy;
         } else if (o.kind == ShapeKind::Circle) {
-            circle.m_radius = static_cast<float>(o.radius_m);
+            const double r = std::max(o.radius_m, kMin_m);
+            circle.m_radius = static_cast<float>(r);
             fd.shape = &circle;
-            area = kPi * o.radius_m * o.radius_m;
+            area = kPi * r * r;
         } else {
             b2Vec2 pts[b2_maxPolygonVertices];
             const int n = static_cast<int>(std::min<size_t>(o.points.size(), b2_maxPolygonVertices));
             for (int i = 0; i < n; ++i)
                 pts[i].Set(static_cast<float>(o.points[static_cast<size_t>(i)].x),
                            static_cast<float>(o.points[static_cast<size_t>(i)].y));
-            poly.Set(pts, n);   // the loader checked: convex, at most 8 points, non-zero area
-            fd.shape = &poly;
             area = std::fabs(geom::signedArea(o.points));
+            if (n >= 3 && area > kMin_m * kMin_m)
+                poly.Set(pts, n);   // the loader checked: convex, at most 8 points, non-zero area
+            else
+                poly.SetAsBox(static_cast<float>(kMin_m), static_cast<float>(kMin_m));
+            area = std::max(area, kMin_m * kMin_m);
+            fd.shape = &poly;
         }
         fd.density = o.movable ? static_cast<float>(o.mass_kg / std::max(area, 1e-6)) : 0.0f;
         body->CreateFixture(&fd);
@@ -380,6 +389,7 @@ struct Simulation::Impl {
         const bool safe = inSafeZone();
         double cx = vx, cy = vy;
         double normalShare = 1.0;
+        slopeLoad = 0.0;
         if (!safe && terrain.hasRamps()) {
             Vec2 g;
             terrain.height(centre(), &g);
@@ -387,6 +397,8 @@ struct Simulation::Impl {
             cx -= kGravity_m_s2 * g.x * k * h;                               // g sin(slope) downhill
             cy -= kGravity_m_s2 * g.y * k * h;
             normalShare = k;
+            // Share of the traction the motors spend holding against the slope along the heading.
+            slopeLoad = std::min(1.0, std::fabs((g.x * cosYaw + g.y * sinYaw) * k) / P.tractionMu);
         }
         // Wheels can change the body's velocity only as fast as traction allows.
         double ex = wantX - cx, ey = wantY - cy;
@@ -503,7 +515,7 @@ struct Simulation::Impl {
                 slip = std::clamp((std::fabs(wheel) - std::copysign(1.0, wheel) * actual) /
                                       std::fabs(wheel),
                                   0.0, 1.0);
-            load = slip;
+            load = std::max(slip, slopeLoad);
             if (slip > 0.5)
                 stall_s += h;
             else

@@ -295,6 +295,26 @@ TEST(Ramps, DrivingUphillRaisesTheRobotAndPitchesItUp)
     EXPECT_GT(rows.back().z_m, rows.front().z_m + 0.07) << "1 m up a 5 deg slope should gain ~ 87 mm";
     EXPECT_NEAR(rows.back().pitch_rad, 5.0 * kPi / 180.0, 1e-6);
     EXPECT_NEAR(rows.back().pose.x_m, 0.98, 0.03) << "a 5 deg slope should barely slow the robot";
+    const auto flat = driveFor(openWorld(), {200, 200}, 5.0);
+    EXPECT_GT(rows.back().sensors.LeftWheelCurrent, flat.back().sensors.LeftWheelCurrent + 10)
+        << "climbing should draw more wheel current than driving on the flat";
+}
+
+TEST(Obstacles, DegenerateShapesBuiltInCodeDoNotCrash)
+{
+    WorldDef w = openWorld();
+    ObstacleDef flat = box(0.5, 0.0, 0.0, 0.0, true);
+    ObstacleDef poly;
+    poly.kind = ShapeKind::Polygon;
+    poly.center = {0.8, 0.0};
+    poly.points = {{0, 0}, {0.1, 0}};
+    ObstacleDef dot;
+    dot.kind = ShapeKind::Circle;
+    dot.radius_m = -1;
+    dot.center = {1.2, 0};
+    w.obstacles = {flat, poly, dot};
+    const auto rows = driveFor(w, {200, 200}, 3.0);
+    EXPECT_TRUE(std::isfinite(rows.back().pose.x_m));
 }
 
 TEST(Ramps, GravityHoldsUntilTractionGivesWay)
