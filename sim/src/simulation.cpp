@@ -65,6 +65,12 @@ double controlPeriod(KsProfile profile)
 }
 
 struct Simulation::Impl {
+    // Impl holds a b2World (~100 KB with its stack allocator). Freeing it at the top of the heap
+    // makes glibc trim and the next Simulation fault the pages back in (~2 ms per construction
+    // measured); one spare block per thread keeps back-to-back runs (suites, tests) fast.
+    static void *operator new(size_t size);
+    static void operator delete(void *p, size_t size);
+
     WorldDef world;
     SimConfig config;
     RobotParams P;
@@ -230,6 +236,7 @@ struct Simulation::Impl {
     {
         b2BodyDef bd;
         bd.type = o.movable ? b2_dynamicBody : b2_staticBody;
+        bd.awake = false;   // a movable obstacle at rest sleeps until something touches it
         bd.position.Set(static_cast<float>(o.center.x), static_cast<float>(o.center.y));
         bd.angle = static_cast<float>(o.yaw_rad);
         b2Body *body = b2.CreateBody(&bd);
@@ -735,6 +742,38 @@ struct Simulation::Impl {
         return last;
     }
 };
+
+namespace {
+
+/** The spare Impl block of this thread (freed when the thread ends). */
+struct SpareBlock {
+    void *block = nullptr;
+    size_t size = 0;
+    ~SpareBlock() { ::operator delete(block); }
+};
+thread_local SpareBlock t_spare;
+
+} // namespace
+
+void *Simulation::Impl::operator new(size_t size)
+{
+    if (t_spare.block && t_spare.size == size) {
+        void *p = t_spare.block;
+        t_spare.block = nullptr;
+        return p;
+    }
+    return ::operator new(size);
+}
+
+void Simulation::Impl::operator delete(void *p, size_t size)
+{
+    if (!t_spare.block) {
+        t_spare.block = p;
+        t_spare.size = size;
+        return;
+    }
+    ::operator delete(p);
+}
 
 Simulation::Simulation(const WorldDef &world, const SimConfig &config, KsControllerFn controller)
     : m_impl(std::make_unique<Impl>(world, config))

@@ -23,8 +23,8 @@ namespace {
  *     KS_PRINT_GOLDEN=1 ./build/dev/tests/sim/ks_sim_tests --gtest_filter='Determinism.*'
  * check that the change is intended, and paste the printed values here (and say so in the commit).
  */
-constexpr uint64_t kGoldenBumpTurnCourse = 0x2a6c2b387b9234ac;
-constexpr uint64_t kGoldenTemplateCourse = 0x0697f23bbd4bc7d8;
+constexpr uint64_t kGoldenBumpTurnCourse = 0x289b5032f4df46cb;
+constexpr uint64_t kGoldenTemplateCourse = 0xdd2cbeffc95fab8e;
 
 void reportGolden(const char *name, uint64_t value)
 {
