@@ -745,13 +745,16 @@ struct Simulation::Impl {
 
 namespace {
 
-/** The spare Impl block of this thread (freed when the thread ends). */
+/**
+ * The spare Impl block of this thread. Plain data on purpose: no destructor runs at exit, so a
+ * Simulation destroyed during static destruction never touches a destroyed object (the block
+ * stays reachable from thread-local storage until the process ends).
+ */
 struct SpareBlock {
-    void *block = nullptr;
-    size_t size = 0;
-    ~SpareBlock() { ::operator delete(block); }
+    void *block;
+    size_t size;
 };
-thread_local SpareBlock t_spare;
+thread_local SpareBlock t_spare = {nullptr, 0};
 
 } // namespace
 
