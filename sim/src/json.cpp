@@ -1,4 +1,7 @@
 // json.cpp - strict JSON parsing with positions, number/string formatting, schema field reader.
+//
+// Sections: Parser (values, numbers, strings with unicode escapes, arrays, objects) | formatNumber /
+// quote | editDistance / nearest (hints) | ReadContext / ObjectReader (schema errors).
 #include "json.h"
 
 #include <algorithm>

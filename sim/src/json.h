@@ -94,6 +94,8 @@ public:
 
     /** True when the object was really an object (otherwise an error was reported). */
     bool ok() const { return m_ok; }
+    /** The object being read. */
+    const Value &object() const { return m_object; }
     const std::string &path() const { return m_path; }
     /** Path of a member ("obstacles[2].size"). */
     std::string fieldPath(std::string_view key) const;

@@ -1,4 +1,8 @@
 // world.cpp - world files: strict schema reading (file:line:field errors), deterministic writing.
+//
+// Sections: robot parameter table | WorldReader (schema: points, regions, obstacles, holes, ramps,
+// presses, robot, root; warnings) | writing helpers | parseWorld / loadWorld / worldToJson /
+// resolveWorld.
 #include "ks/sim/world.h"
 
 #include <cmath>
@@ -192,7 +196,11 @@ public:
             return polygon(*points, r.fieldPath("points"), out);
         }
         if (!center || !size) {
-            r.get("points", true);   // reports the missing field at the object
+            const Value *at = center ? center : size;
+            m_ctx.error(at ? *at : objectOf(r), r.fieldPath("points"),
+                        "missing required field \"points\"" +
+                            (r.path().empty() ? std::string() : " in " + r.path()),
+                        "give \"points\": [[x, y], ...] or a rectangle's \"center\" and \"size\"");
             return false;
         }
         Vec2 c, s;
@@ -213,6 +221,9 @@ public:
             p.push_back({c.x + cs * corner.x - sn * corner.y, c.y + sn * corner.x + cs * corner.y});
         return p;
     }
+
+    /** The object an ObjectReader reads (for errors reported at the object itself). */
+    static const Value &objectOf(const ObjectReader &r) { return r.object(); }
 
     template <typename Fn>
     void array(ObjectReader &r, const char *key, Fn &&each)

@@ -100,6 +100,12 @@ TEST(WorldLoader, MissingRequiredFieldIsReportedAtItsObject)
     EXPECT_EQ(e.field, "obstacles[0].radius");
     EXPECT_NE(e.message.find("missing required field \"radius\""), std::string::npos) << e.format();
 
+    const Diagnostic hole = firstError(R"({"version": 1, "start": {"x": 0, "y": 0},
+  "holes": [{"name": "pit", "center": [1, 1]}]})");
+    EXPECT_EQ(hole.field, "holes[0].points");
+    EXPECT_EQ(hole.line, 2);
+    EXPECT_NE(hole.hint.find("\"center\" and \"size\""), std::string::npos) << hole.format();
+
     const Diagnostic v = firstError(R"({"start": {"x": 0, "y": 0}})");
     EXPECT_EQ(v.field, "version");
 }
