@@ -183,6 +183,7 @@ struct Simulation::Impl {
             if (world.obstacles[i].movable)
                 movableIndices.push_back(i);
         }
+        createStepWalls();
         px = world.start.x_m;
         py = world.start.y_m;
         setYaw(world.start.yaw_rad);
@@ -230,6 +231,66 @@ struct Simulation::Impl {
         b2AABB a;
         body->GetFixtureList()->GetShape()->ComputeAABB(&a, body->GetTransform(), 0);
         return {a.lowerBound.x, a.lowerBound.y, a.upperBound.x, a.upperBound.y};
+    }
+
+    /**
+     * The raised sides of ramps and plateaus are walls seen from the lower floor (the robot cannot
+     * climb more than ~12 mm), but drop-offs seen from above: one-sided Box2D edges facing out.
+     * Sampled every 5 cm along each outline edge; consecutive wall samples become one edge.
+     */
+    void createStepWalls()
+    {
+        constexpr double kStep_m = 0.02, kSample_m = 0.05, kProbe_m = 0.01;
+        b2Body *walls = nullptr;
+        for (const RampDef &r : world.ramps) {
+            const Polygon &poly = r.outline;   // counter-clockwise: the outside is on the right
+            for (size_t i = 0, n = poly.size(); i < n; ++i) {
+                const Vec2 a = poly[i], b = poly[(i + 1) % n];
+                const double len = std::hypot(b.x - a.x, b.y - a.y);
+                if (len < 1e-6)
+                    continue;
+                const Vec2 d{(b.x - a.x) / len, (b.y - a.y) / len}, out{d.y, -d.x};
+                const int samples = std::max(1, static_cast<int>(std::ceil(len / kSample_m)));
+                auto isWall = [&](int k) {
+                    const double t = (k + 0.5) * len / samples;
+                    const Vec2 p{a.x + d.x * t, a.y + d.y * t};
+                    const Vec2 in{p.x - out.x * kProbe_m, p.y - out.y * kProbe_m};
+                    const Vec2 o{p.x + out.x * kProbe_m, p.y + out.y * kProbe_m};
+                    return terrain.onFloor(o) &&
+                           terrain.height(in, nullptr) - terrain.height(o, nullptr) > kStep_m;
+                };
+                for (int k = 0; k < samples;) {
+                    if (!isWall(k)) {
+                        ++k;
+                        continue;
+                    }
+                    int end = k;
+                    while (end + 1 < samples && isWall(end + 1))
+                        ++end;
+                    const double t0 = static_cast<double>(k) * len / samples;
+                    const double t1 = static_cast<double>(end + 1) * len / samples;
+                    const b2Vec2 v1(static_cast<float>(a.x + d.x * t0), static_cast<float>(a.y + d.y * t0));
+                    const b2Vec2 v2(static_cast<float>(a.x + d.x * t1), static_cast<float>(a.y + d.y * t1));
+                    const b2Vec2 dir(static_cast<float>(d.x), static_cast<float>(d.y));
+                    if (!walls) {
+                        b2BodyDef bd;
+                        walls = b2.CreateBody(&bd);
+                    }
+                    b2EdgeShape edge;
+                    edge.SetOneSided(v1 - dir, v1, v2, v2 + dir);
+                    b2FixtureDef fd;
+                    fd.shape = &edge;
+                    fd.friction = 0.3f;
+                    fd.userData.pointer = 0;   // not a world obstacle: contactObstacle stays -1
+                    b2Fixture *f = walls->CreateFixture(&fd);
+                    b2AABB box;
+                    f->GetShape()->ComputeAABB(&box, walls->GetTransform(), 0);
+                    obstacleBoxes.push_back({box.lowerBound.x, box.lowerBound.y, box.upperBound.x,
+                                             box.upperBound.y});
+                    k = end + 1;
+                }
+            }
+        }
     }
 
     b2Body *createObstacle(const ObstacleDef &o, size_t index)

@@ -317,6 +317,42 @@ TEST(Obstacles, DegenerateShapesBuiltInCodeDoNotCrash)
     EXPECT_TRUE(std::isfinite(rows.back().pose.x_m));
 }
 
+TEST(Ramps, APlateauSideIsAWallFromBelowAndADropFromAbove)
+{
+    WorldDef w = openWorld();
+    RampDef plateau;
+    plateau.outline = rect(1.5, 0, 2, 2);   // x from 0.5 to 2.5, 0.2 m high
+    plateau.baseHeight_m = 0.2;
+    w.ramps.push_back(plateau);
+    const auto below = driveFor(w, {150, 150}, 5.0);
+    const TraceRow *hit = firstWhere(below, [](const TraceRow &r) { return r.sensors.bumps_wheelDrops.bumpCenter; });
+    ASSERT_NE(hit, nullptr) << "driving into a 0.2 m plateau side should press the bumper";
+    EXPECT_EQ(hit->contactObstacle, -1) << "a plateau side is not a listed obstacle";
+    EXPECT_LT(below.back().pose.x_m, 0.5 - 0.17) << "the robot cannot climb a 0.2 m step";
+    EXPECT_EQ(below.back().z_m, 0.0);
+
+    WorldDef above = w;
+    above.start.x_m = 2.0;   // on the plateau, facing its +x side
+    const auto off = driveFor(above, {150, 150}, 5.0);
+    const TraceRow *cliff = firstWhere(off, [](const TraceRow &r) { return r.sensors.cliffCenter; });
+    ASSERT_NE(cliff, nullptr) << "the plateau's edge should read as a cliff from above";
+    EXPECT_NEAR(cliff->z_m, 0.2, 1e-9);
+    EXPECT_TRUE(off.back().events & kEventFell) << "driving off a 0.2 m plateau is a fall";
+}
+
+TEST(Ramps, TheLowEndOfARampIsNoWall)
+{
+    WorldDef w = openWorld();
+    RampDef r;
+    r.outline = rect(2.0, 0, 2, 2);   // rises from x = 1 towards +x
+    r.slope_deg = 5.0;
+    w.ramps.push_back(r);
+    const auto rows = driveFor(w, {200, 200}, 10.0);
+    EXPECT_EQ(firstWhere(rows, [](const TraceRow &t) { return (t.events & kEventBump) != 0; }), nullptr)
+        << "the robot should drive onto a ramp from its low end without bumping";
+    EXPECT_GT(rows.back().z_m, 0.07) << "1 m up a 5 deg ramp is about 87 mm high";
+}
+
 TEST(Ramps, GravityHoldsUntilTractionGivesWay)
 {
     WorldDef steep = openWorld();
