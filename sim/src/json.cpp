@@ -432,6 +432,12 @@ int editDistance(std::string_view a, std::string_view b)
 
 std::string nearest(std::string_view key, const std::vector<std::string> &candidates)
 {
+    // A key missing its unit suffix ("yaw" for "yaw_deg", "wheelBase" for "wheelBase_m").
+    if (key.size() >= 3) {
+        for (const std::string &c : candidates)
+            if (c.size() > key.size() && c.compare(0, key.size(), key) == 0 && c[key.size()] == '_')
+                return c;
+    }
     std::string best;
     int bestDist = 1 << 30;
     for (const std::string &c : candidates) {

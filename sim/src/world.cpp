@@ -5,6 +5,7 @@
 // resolveWorld.
 #include "ks/sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -562,9 +563,15 @@ std::optional<WorldDef> parseWorld(const std::string &jsonText, const std::strin
         return std::nullopt;
     }
     ReadContext ctx{fileName, &diagnostics, 0};
+    const size_t first = diagnostics.size();
     WorldDef w;
     WorldReader reader(ctx);
     reader.read(*root, w);
+    // Report in file order (unknown keys are found only when an object is finished).
+    std::stable_sort(diagnostics.begin() + static_cast<std::ptrdiff_t>(first), diagnostics.end(),
+                     [](const Diagnostic &a, const Diagnostic &b) {
+                         return a.line != b.line ? a.line < b.line : a.column < b.column;
+                     });
     if (ctx.errors > 0)
         return std::nullopt;
     reader.check(w);

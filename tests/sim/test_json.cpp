@@ -87,4 +87,5 @@ TEST(Json, NearestSuggestsPlausibleTypos)
     EXPECT_EQ(json::nearest("obstacels", {"obstacles", "holes", "ramps"}), "obstacles");
     EXPECT_EQ(json::nearest("radious", {"radius", "size"}), "radius");
     EXPECT_EQ(json::nearest("banana", {"radius", "size"}), "");
+    EXPECT_EQ(json::nearest("yaw", {"x", "y", "yaw_deg"}), "yaw_deg") << "a missing unit suffix";
 }

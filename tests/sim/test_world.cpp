@@ -86,6 +86,21 @@ TEST(WorldLoader, UnknownKeyGetsAHintWithTheNearestKey)
     EXPECT_EQ(r.hint, "did you mean \"wheelBase_m\"?");
 }
 
+TEST(WorldLoader, SeveralErrorsAreAllReportedInFileOrder)
+{
+    Diagnostics d;
+    EXPECT_FALSE(parseWorld(R"({
+  "version": 1,
+  "start": {"x": 0, "y": 0, "yaw": 90},
+  "obstacles": [{"shape": "circle", "center": [1, 1], "radius": -1}]
+})", "w.json", d).has_value());
+    ASSERT_EQ(d.size(), 2u) << "every error should be reported, not only the first";
+    EXPECT_EQ(d[0].field, "start.yaw");
+    EXPECT_EQ(d[0].hint, "did you mean \"yaw_deg\"?");
+    EXPECT_EQ(d[1].field, "obstacles[0].radius");
+    EXPECT_LT(d[0].line, d[1].line);
+}
+
 TEST(WorldLoader, MissingRequiredFieldIsReportedAtItsObject)
 {
     const Diagnostic e = firstError(R"({

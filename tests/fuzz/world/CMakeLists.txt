@@ -5,10 +5,12 @@ target_compile_options(ks_fuzz_world PRIVATE -fsanitize=fuzzer)
 target_link_options(ks_fuzz_world PRIVATE -fsanitize=fuzzer)
 ks_set_warnings(ks_fuzz_world)
 
-# Seed corpus: the bundled worlds, copied into a scratch corpus the fuzzer may add to.
+# Seed corpus: the bundled worlds and a few edge cases (seeds/), copied into a scratch corpus the
+# fuzzer may add to.
 set(ks_world_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 add_test(NAME ks_fuzz_world_prepare
-         COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/resources/worlds ${ks_world_corpus})
+         COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/resources/worlds
+                 ${CMAKE_CURRENT_SOURCE_DIR}/seeds ${ks_world_corpus})
 set_tests_properties(ks_fuzz_world_prepare PROPERTIES FIXTURES_SETUP ks_fuzz_world_corpus)
 add_test(NAME ks_fuzz_world COMMAND ks_fuzz_world -max_total_time=10 -max_len=8192 -rss_limit_mb=2048
                                     ${ks_world_corpus})
