@@ -65,6 +65,12 @@ double controlPeriod(KsProfile profile)
 }
 
 struct Simulation::Impl {
+    // Impl holds a b2World (~100 KB with its stack allocator). Freeing it at the top of the heap
+    // makes glibc trim and the next Simulation fault the pages back in (~2 ms per construction
+    // measured); one spare block per thread keeps back-to-back runs (suites, tests) fast.
+    static void *operator new(size_t size);
+    static void operator delete(void *p, size_t size);
+
     WorldDef world;
     SimConfig config;
     RobotParams P;
@@ -94,6 +100,7 @@ struct Simulation::Impl {
     double yawStart = 0.0;
     double stallL_s = 0.0, stallR_s = 0.0;
     double loadL = 0.0, loadR = 0.0;           // 0..1, share of stall current
+    double slopeLoad = 0.0;                    // 0..1, from gravity along the heading
     double zPrev = 0.0;
     bool fell = false;
     bool dropL = false, dropR = false;
@@ -176,6 +183,7 @@ struct Simulation::Impl {
             if (world.obstacles[i].movable)
                 movableIndices.push_back(i);
         }
+        createStepWalls();
         px = world.start.x_m;
         py = world.start.y_m;
         setYaw(world.start.yaw_rad);
@@ -225,10 +233,71 @@ struct Simulation::Impl {
         return {a.lowerBound.x, a.lowerBound.y, a.upperBound.x, a.upperBound.y};
     }
 
+    /**
+     * The raised sides of ramps and plateaus are walls seen from the lower floor (the robot cannot
+     * climb more than ~12 mm), but drop-offs seen from above: one-sided Box2D edges facing out.
+     * Sampled every 5 cm along each outline edge; consecutive wall samples become one edge.
+     */
+    void createStepWalls()
+    {
+        constexpr double kStep_m = 0.02, kSample_m = 0.05, kProbe_m = 0.01;
+        b2Body *walls = nullptr;
+        for (const RampDef &r : world.ramps) {
+            const Polygon &poly = r.outline;   // counter-clockwise: the outside is on the right
+            for (size_t i = 0, n = poly.size(); i < n; ++i) {
+                const Vec2 a = poly[i], b = poly[(i + 1) % n];
+                const double len = std::hypot(b.x - a.x, b.y - a.y);
+                if (len < 1e-6)
+                    continue;
+                const Vec2 d{(b.x - a.x) / len, (b.y - a.y) / len}, out{d.y, -d.x};
+                const int samples = std::max(1, static_cast<int>(std::ceil(len / kSample_m)));
+                auto isWall = [&](int k) {
+                    const double t = (k + 0.5) * len / samples;
+                    const Vec2 p{a.x + d.x * t, a.y + d.y * t};
+                    const Vec2 in{p.x - out.x * kProbe_m, p.y - out.y * kProbe_m};
+                    const Vec2 o{p.x + out.x * kProbe_m, p.y + out.y * kProbe_m};
+                    return terrain.onFloor(o) &&
+                           terrain.height(in, nullptr) - terrain.height(o, nullptr) > kStep_m;
+                };
+                for (int k = 0; k < samples;) {
+                    if (!isWall(k)) {
+                        ++k;
+                        continue;
+                    }
+                    int end = k;
+                    while (end + 1 < samples && isWall(end + 1))
+                        ++end;
+                    const double t0 = static_cast<double>(k) * len / samples;
+                    const double t1 = static_cast<double>(end + 1) * len / samples;
+                    const b2Vec2 v1(static_cast<float>(a.x + d.x * t0), static_cast<float>(a.y + d.y * t0));
+                    const b2Vec2 v2(static_cast<float>(a.x + d.x * t1), static_cast<float>(a.y + d.y * t1));
+                    const b2Vec2 dir(static_cast<float>(d.x), static_cast<float>(d.y));
+                    if (!walls) {
+                        b2BodyDef bd;
+                        walls = b2.CreateBody(&bd);
+                    }
+                    b2EdgeShape edge;
+                    edge.SetOneSided(v1 - dir, v1, v2, v2 + dir);
+                    b2FixtureDef fd;
+                    fd.shape = &edge;
+                    fd.friction = 0.3f;
+                    fd.userData.pointer = 0;   // not a world obstacle: contactObstacle stays -1
+                    b2Fixture *f = walls->CreateFixture(&fd);
+                    b2AABB box;
+                    f->GetShape()->ComputeAABB(&box, walls->GetTransform(), 0);
+                    obstacleBoxes.push_back({box.lowerBound.x, box.lowerBound.y, box.upperBound.x,
+                                             box.upperBound.y});
+                    k = end + 1;
+                }
+            }
+        }
+    }
+
     b2Body *createObstacle(const ObstacleDef &o, size_t index)
     {
         b2BodyDef bd;
         bd.type = o.movable ? b2_dynamicBody : b2_staticBody;
+        bd.awake = false;   // a movable obstacle at rest sleeps until something touches it
         bd.position.Set(static_cast<float>(o.center.x), static_cast<float>(o.center.y));
         bd.angle = static_cast<float>(o.yaw_rad);
         b2Body *body = b2.CreateBody(&bd);
@@ -238,23 +307,31 @@ struct Simulation::Impl {
         b2PolygonShape poly;
         b2CircleShape circle;
         double area = 0.0;
+        // Worlds built in code skip the loader's checks: keep every shape at least 1 mm across.
+        constexpr double kMin_m = 0.001;
         if (o.kind == ShapeKind::Box) {
-            poly.SetAsBox(static_cast<float>(o.size.x / 2), static_cast<float>(o.size.y / 2));
+            const double sx = std::max(o.size.x, kMin_m), sy = std::max(o.size.y, kMin_m);
+            poly.SetAsBox(static_cast<float>(sx / 2), static_cast<float>(sy / 2));
             fd.shape = &poly;
-            area = o.size.x * o.size.y;
+            area = sx * sy;
         } else if (o.kind == ShapeKind::Circle) {
-            circle.m_radius = static_cast<float>(o.radius_m);
+            const double r = std::max(o.radius_m, kMin_m);
+            circle.m_radius = static_cast<float>(r);
             fd.shape = &circle;
-            area = kPi * o.radius_m * o.radius_m;
+            area = kPi * r * r;
         } else {
             b2Vec2 pts[b2_maxPolygonVertices];
             const int n = static_cast<int>(std::min<size_t>(o.points.size(), b2_maxPolygonVertices));
             for (int i = 0; i < n; ++i)
                 pts[i].Set(static_cast<float>(o.points[static_cast<size_t>(i)].x),
                            static_cast<float>(o.points[static_cast<size_t>(i)].y));
-            poly.Set(pts, n);   // the loader checked: convex, at most 8 points, non-zero area
-            fd.shape = &poly;
             area = std::fabs(geom::signedArea(o.points));
+            if (n >= 3 && area > kMin_m * kMin_m)
+                poly.Set(pts, n);   // the loader checked: convex, at most 8 points, non-zero area
+            else
+                poly.SetAsBox(static_cast<float>(kMin_m), static_cast<float>(kMin_m));
+            area = std::max(area, kMin_m * kMin_m);
+            fd.shape = &poly;
         }
         fd.density = o.movable ? static_cast<float>(o.mass_kg / std::max(area, 1e-6)) : 0.0f;
         body->CreateFixture(&fd);
@@ -380,6 +457,7 @@ struct Simulation::Impl {
         const bool safe = inSafeZone();
         double cx = vx, cy = vy;
         double normalShare = 1.0;
+        slopeLoad = 0.0;
         if (!safe && terrain.hasRamps()) {
             Vec2 g;
             terrain.height(centre(), &g);
@@ -387,6 +465,8 @@ struct Simulation::Impl {
             cx -= kGravity_m_s2 * g.x * k * h;                               // g sin(slope) downhill
             cy -= kGravity_m_s2 * g.y * k * h;
             normalShare = k;
+            // Share of the traction the motors spend holding against the slope along the heading.
+            slopeLoad = std::min(1.0, std::fabs((g.x * cosYaw + g.y * sinYaw) * k) / P.tractionMu);
         }
         // Wheels can change the body's velocity only as fast as traction allows.
         double ex = wantX - cx, ey = wantY - cy;
@@ -503,7 +583,7 @@ struct Simulation::Impl {
                 slip = std::clamp((std::fabs(wheel) - std::copysign(1.0, wheel) * actual) /
                                       std::fabs(wheel),
                                   0.0, 1.0);
-            load = slip;
+            load = std::max(slip, slopeLoad);
             if (slip > 0.5)
                 stall_s += h;
             else
@@ -765,6 +845,41 @@ struct Simulation::Impl {
         return last;
     }
 };
+
+namespace {
+
+/**
+ * The spare Impl block of this thread. Plain data on purpose: no destructor runs at exit, so a
+ * Simulation destroyed during static destruction never touches a destroyed object (the block
+ * stays reachable from thread-local storage until the process ends).
+ */
+struct SpareBlock {
+    void *block;
+    size_t size;
+};
+thread_local SpareBlock t_spare = {nullptr, 0};
+
+} // namespace
+
+void *Simulation::Impl::operator new(size_t size)
+{
+    if (t_spare.block && t_spare.size == size) {
+        void *p = t_spare.block;
+        t_spare.block = nullptr;
+        return p;
+    }
+    return ::operator new(size);
+}
+
+void Simulation::Impl::operator delete(void *p, size_t size)
+{
+    if (!t_spare.block) {
+        t_spare.block = p;
+        t_spare.size = size;
+        return;
+    }
+    ::operator delete(p);
+}
 
 Simulation::Simulation(const WorldDef &world, const SimConfig &config, KsControllerFn controller)
     : m_impl(std::make_unique<Impl>(world, config))

@@ -1,6 +1,11 @@
 // world.cpp - world files: strict schema reading (file:line:field errors), deterministic writing.
+//
+// Sections: robot parameter table | WorldReader (schema: points, regions, obstacles, holes, ramps,
+// presses, robot, root; warnings) | writing helpers | parseWorld / loadWorld / worldToJson /
+// resolveWorld.
 #include "ks/sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -192,7 +197,11 @@ public:
             return polygon(*points, r.fieldPath("points"), out);
         }
         if (!center || !size) {
-            r.get("points", true);   // reports the missing field at the object
+            const Value *at = center ? center : size;
+            m_ctx.error(at ? *at : objectOf(r), r.fieldPath("points"),
+                        "missing required field \"points\"" +
+                            (r.path().empty() ? std::string() : " in " + r.path()),
+                        "give \"points\": [[x, y], ...] or a rectangle's \"center\" and \"size\"");
             return false;
         }
         Vec2 c, s;
@@ -213,6 +222,9 @@ public:
             p.push_back({c.x + cs * corner.x - sn * corner.y, c.y + sn * corner.x + cs * corner.y});
         return p;
     }
+
+    /** The object an ObjectReader reads (for errors reported at the object itself). */
+    static const Value &objectOf(const ObjectReader &r) { return r.object(); }
 
     template <typename Fn>
     void array(ObjectReader &r, const char *key, Fn &&each)
@@ -551,9 +563,15 @@ std::optional<WorldDef> parseWorld(const std::string &jsonText, const std::strin
         return std::nullopt;
     }
     ReadContext ctx{fileName, &diagnostics, 0};
+    const size_t first = diagnostics.size();
     WorldDef w;
     WorldReader reader(ctx);
     reader.read(*root, w);
+    // Report in file order (unknown keys are found only when an object is finished).
+    std::stable_sort(diagnostics.begin() + static_cast<std::ptrdiff_t>(first), diagnostics.end(),
+                     [](const Diagnostic &a, const Diagnostic &b) {
+                         return a.line != b.line ? a.line < b.line : a.column < b.column;
+                     });
     if (ctx.errors > 0)
         return std::nullopt;
     reader.check(w);

@@ -295,6 +295,62 @@ TEST(Ramps, DrivingUphillRaisesTheRobotAndPitchesItUp)
     EXPECT_GT(rows.back().z_m, rows.front().z_m + 0.07) << "1 m up a 5 deg slope should gain ~ 87 mm";
     EXPECT_NEAR(rows.back().pitch_rad, 5.0 * kPi / 180.0, 1e-6);
     EXPECT_NEAR(rows.back().pose.x_m, 0.98, 0.03) << "a 5 deg slope should barely slow the robot";
+    const auto flat = driveFor(openWorld(), {200, 200}, 5.0);
+    EXPECT_GT(rows.back().sensors.LeftWheelCurrent, flat.back().sensors.LeftWheelCurrent + 10)
+        << "climbing should draw more wheel current than driving on the flat";
+}
+
+TEST(Obstacles, DegenerateShapesBuiltInCodeDoNotCrash)
+{
+    WorldDef w = openWorld();
+    ObstacleDef flat = box(0.5, 0.0, 0.0, 0.0, true);
+    ObstacleDef poly;
+    poly.kind = ShapeKind::Polygon;
+    poly.center = {0.8, 0.0};
+    poly.points = {{0, 0}, {0.1, 0}};
+    ObstacleDef dot;
+    dot.kind = ShapeKind::Circle;
+    dot.radius_m = -1;
+    dot.center = {1.2, 0};
+    w.obstacles = {flat, poly, dot};
+    const auto rows = driveFor(w, {200, 200}, 3.0);
+    EXPECT_TRUE(std::isfinite(rows.back().pose.x_m));
+}
+
+TEST(Ramps, APlateauSideIsAWallFromBelowAndADropFromAbove)
+{
+    WorldDef w = openWorld();
+    RampDef plateau;
+    plateau.outline = rect(1.5, 0, 2, 2);   // x from 0.5 to 2.5, 0.2 m high
+    plateau.baseHeight_m = 0.2;
+    w.ramps.push_back(plateau);
+    const auto below = driveFor(w, {150, 150}, 5.0);
+    const TraceRow *hit = firstWhere(below, [](const TraceRow &r) { return r.sensors.bumps_wheelDrops.bumpCenter; });
+    ASSERT_NE(hit, nullptr) << "driving into a 0.2 m plateau side should press the bumper";
+    EXPECT_EQ(hit->contactObstacle, -1) << "a plateau side is not a listed obstacle";
+    EXPECT_LT(below.back().pose.x_m, 0.5 - 0.17) << "the robot cannot climb a 0.2 m step";
+    EXPECT_EQ(below.back().z_m, 0.0);
+
+    WorldDef above = w;
+    above.start.x_m = 2.0;   // on the plateau, facing its +x side
+    const auto off = driveFor(above, {150, 150}, 5.0);
+    const TraceRow *cliff = firstWhere(off, [](const TraceRow &r) { return r.sensors.cliffCenter; });
+    ASSERT_NE(cliff, nullptr) << "the plateau's edge should read as a cliff from above";
+    EXPECT_NEAR(cliff->z_m, 0.2, 1e-9);
+    EXPECT_TRUE(off.back().events & kEventFell) << "driving off a 0.2 m plateau is a fall";
+}
+
+TEST(Ramps, TheLowEndOfARampIsNoWall)
+{
+    WorldDef w = openWorld();
+    RampDef r;
+    r.outline = rect(2.0, 0, 2, 2);   // rises from x = 1 towards +x
+    r.slope_deg = 5.0;
+    w.ramps.push_back(r);
+    const auto rows = driveFor(w, {200, 200}, 10.0);
+    EXPECT_EQ(firstWhere(rows, [](const TraceRow &t) { return (t.events & kEventBump) != 0; }), nullptr)
+        << "the robot should drive onto a ramp from its low end without bumping";
+    EXPECT_GT(rows.back().z_m, 0.07) << "1 m up a 5 deg ramp is about 87 mm high";
 }
 
 TEST(Ramps, GravityHoldsUntilTractionGivesWay)

@@ -86,6 +86,21 @@ TEST(WorldLoader, UnknownKeyGetsAHintWithTheNearestKey)
     EXPECT_EQ(r.hint, "did you mean \"wheelBase_m\"?");
 }
 
+TEST(WorldLoader, SeveralErrorsAreAllReportedInFileOrder)
+{
+    Diagnostics d;
+    EXPECT_FALSE(parseWorld(R"({
+  "version": 1,
+  "start": {"x": 0, "y": 0, "yaw": 90},
+  "obstacles": [{"shape": "circle", "center": [1, 1], "radius": -1}]
+})", "w.json", d).has_value());
+    ASSERT_EQ(d.size(), 2u) << "every error should be reported, not only the first";
+    EXPECT_EQ(d[0].field, "start.yaw");
+    EXPECT_EQ(d[0].hint, "did you mean \"yaw_deg\"?");
+    EXPECT_EQ(d[1].field, "obstacles[0].radius");
+    EXPECT_LT(d[0].line, d[1].line);
+}
+
 TEST(WorldLoader, MissingRequiredFieldIsReportedAtItsObject)
 {
     const Diagnostic e = firstError(R"({
@@ -99,6 +114,12 @@ TEST(WorldLoader, MissingRequiredFieldIsReportedAtItsObject)
     EXPECT_EQ(e.column, 5);
     EXPECT_EQ(e.field, "obstacles[0].radius");
     EXPECT_NE(e.message.find("missing required field \"radius\""), std::string::npos) << e.format();
+
+    const Diagnostic hole = firstError(R"({"version": 1, "start": {"x": 0, "y": 0},
+  "holes": [{"name": "pit", "center": [1, 1]}]})");
+    EXPECT_EQ(hole.field, "holes[0].points");
+    EXPECT_EQ(hole.line, 2);
+    EXPECT_NE(hole.hint.find("\"center\" and \"size\""), std::string::npos) << hole.format();
 
     const Diagnostic v = firstError(R"({"start": {"x": 0, "y": 0}})");
     EXPECT_EQ(v.field, "version");
