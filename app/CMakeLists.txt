@@ -1,4 +1,35 @@
 # app: the kobuki-studio executable - the CLI (always) and the IDE main window (KS_BUILD_GUI).
+if(KS_BUILD_GUI)
+  # The IDE window: a library so tests link everything but main (tests/app).
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport Concurrent)
+  add_library(ks_app_gui STATIC
+    src/gui/console_panel.cpp
+    src/gui/diagnostics_panel.cpp
+    src/gui/gui_main.cpp
+    src/gui/main_window.cpp
+    src/gui/main_window_files.cpp
+    src/gui/main_window_run.cpp
+    src/gui/plot_panel.cpp
+    src/gui/requirements_panel.cpp
+    src/gui/run_controller.cpp
+    src/gui/sensor_panel.cpp
+    src/gui/sim_view.cpp
+    src/gui/workspace.cpp
+    src/gui/world_document.cpp
+    src/gui/world_edit_tool.cpp
+  )
+  add_library(ks::app_gui ALIAS ks_app_gui)
+  set_target_properties(ks_app_gui PROPERTIES AUTOMOC ON)
+  target_include_directories(ks_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(ks_app_gui PUBLIC cxx_std_20)
+  target_link_libraries(ks_app_gui PUBLIC ks::sim ks::editor_ui Qt6::Widgets Qt6::Concurrent)
+  target_compile_definitions(ks_app_gui PRIVATE KS_VERSION="${PROJECT_VERSION}")
+  ks_set_warnings(ks_app_gui)
+  set(ks_gui_entry)
+else()
+  set(ks_gui_entry src/gui_stub.cpp)
+endif()
+
 add_library(ks_app_cli STATIC
   src/cli.cpp
   src/cli_args.cpp
@@ -7,12 +38,15 @@ add_library(ks_app_cli STATIC
   src/cli_codegen.cpp
   src/cli_deploy.cpp
   src/cli_list.cpp
-  src/gui_stub.cpp
+  ${ks_gui_entry}
 )
 add_library(ks::app_cli ALIAS ks_app_cli)
 target_include_directories(ks_app_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(ks_app_cli PUBLIC cxx_std_20)
 target_link_libraries(ks_app_cli PUBLIC ks::sim)
+if(KS_BUILD_GUI)
+  target_link_libraries(ks_app_cli PUBLIC ks::app_gui)   # runGui()/guiAvailable() live there
+endif()
 target_compile_definitions(ks_app_cli PRIVATE KS_VERSION="${PROJECT_VERSION}")
 ks_set_warnings(ks_app_cli)
 

@@ -1,0 +1,180 @@
+// gui_main.cpp - runGui(): QApplication, the main window, and scripted options for demos, tests and benches.
+#include "cli.h"
+
+#include "gui/main_window.h"
+#include "gui/run_controller.h"
+#include "gui/sim_view.h"
+#include "gui/workspace.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTimer>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+namespace ks::app {
+namespace {
+
+double cpuSeconds()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+/** Writes where the robot is drawn: window pixel of a body point, its expected colour, the pose. */
+void writeProbe(const MainWindow &window, const QString &path)
+{
+    const SimView *view = window.simView();
+    const auto &row = view->row();
+    // A point half a radius behind the centre: on the body, away from the heading line and sensors.
+    const double back = 0.5 * 0.176;
+    const ks::sim::Vec2 p{row.pose.x_m - back * std::cos(row.pose.yaw_rad),
+                          row.pose.y_m - back * std::sin(row.pose.yaw_rad)};
+    const QPoint local = view->worldToScreen(p).toPoint();
+    const QPoint inWindow = view->mapTo(&window, local);
+    const QPoint global = view->mapToGlobal(local);
+    const QColor fill = view->robotFill();
+    QJsonObject o{{"window_x", inWindow.x()}, {"window_y", inWindow.y()},
+                  {"screen_x", global.x()},   {"screen_y", global.y()},
+                  {"robot_r", fill.red()},    {"robot_g", fill.green()},
+                  {"robot_b", fill.blue()},   {"pose_x_m", row.pose.x_m},
+                  {"pose_y_m", row.pose.y_m}, {"yaw_rad", row.pose.yaw_rad},
+                  {"t_s", row.t_s},           {"radius_px", 0.176 * view->scale()},
+                  {"rows", static_cast<int>(window.runController()->rows().size())}};
+    QFile f(path);
+    if (f.open(QIODevice::WriteOnly))
+        f.write(QJsonDocument(o).toJson());
+}
+
+} // namespace
+
+bool guiAvailable() { return true; }
+
+int runGui(int argc, char **argv)
+{
+    QElapsedTimer startClock;
+    startClock.start();
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("Kobuki Studio"));
+    QApplication::setOrganizationName(QStringLiteral("KobukiStudio"));
+    QApplication::setApplicationVersion(QStringLiteral(KS_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "Kobuki Studio, the IDE window."));
+    parser.addHelpOption();
+    const QCommandLineOption open(QStringLiteral("open"), QApplication::translate("main", "Open a controller .c."), "FILE");
+    const QCommandLineOption newWs(QStringLiteral("new-workspace"),
+                                   QApplication::translate("main", "Create a workspace from the template in DIR."), "DIR");
+    const QCommandLineOption world(QStringLiteral("world"), QApplication::translate("main", "Bundled world name or world file."), "WORLD");
+    const QCommandLineOption run(QStringLiteral("run"), QApplication::translate("main", "Build & Run after start."));
+    const QCommandLineOption play(QStringLiteral("press-play-at"),
+                                  QApplication::translate("main", "Click the virtual B0 S seconds after the run starts."), "S");
+    const QCommandLineOption speed(QStringLiteral("speed"), QApplication::translate("main", "Speed factor (0 = max)."), "F");
+    const QCommandLineOption follow(QStringLiteral("follow"), QApplication::translate("main", "Follow the robot."));
+    const QCommandLineOption probe(QStringLiteral("probe"),
+                                   QApplication::translate("main", "Write the robot's drawn position (JSON) to FILE at --probe-at."), "FILE");
+    const QCommandLineOption probeAt(QStringLiteral("probe-at"), QApplication::translate("main", "Seconds after the run starts."), "S", "4");
+    const QCommandLineOption quitAfter(QStringLiteral("quit-after"), QApplication::translate("main", "Quit S seconds after start."), "S");
+    const QCommandLineOption firstFrame(QStringLiteral("quit-after-first-frame"),
+                                        QApplication::translate("main", "Print the start-up time and quit once the window has painted."));
+    const QCommandLineOption fps(QStringLiteral("fps-report"),
+                                 QApplication::translate("main", "Print frames per second and CPU use over S seconds of running."), "S");
+    const QCommandLineOption fresh(QStringLiteral("no-session"),
+                                   QApplication::translate("main", "Do not restore or store the window layout and last workspace."));
+    for (const auto &o : {open, newWs, world, run, play, speed, follow, probe, probeAt, quitAfter, firstFrame,
+                          fps, fresh})
+        parser.addOption(o);
+    parser.process(app);
+
+    MainWindowOptions options;
+    options.restoreSession = !parser.isSet(fresh) && !parser.isSet(open) && !parser.isSet(newWs);
+    MainWindow window(options);
+    if (parser.isSet(newWs)) {
+        window.newFromTemplate(parser.value(newWs));
+    } else if (parser.isSet(open)) {
+        window.openController(parser.value(open));
+    } else if (!window.workspace()->isOpen() && options.restoreSession) {
+        // First start: a workspace with the template, so Build & Run works right away.
+        const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        const QString first = QDir(docs).filePath(QStringLiteral("Kobuki Studio/first-workspace"));
+        const QString file = QDir(first).filePath(Workspace::controllerFileName());
+        if (QFileInfo::exists(file))
+            window.openController(file);
+        else
+            window.newFromTemplate(first);
+    }
+    if (parser.isSet(world))
+        window.selectWorld(parser.value(world));
+    if (parser.isSet(speed))
+        window.setSpeed(parser.value(speed).toDouble());
+    window.show();
+    if (parser.isSet(follow))
+        window.simView()->setFollow(true);
+
+    if (parser.isSet(firstFrame)) {
+        QTimer::singleShot(0, &window, [&] {
+            window.repaint();
+            std::printf("start-up: first frame after %.0f ms (in-process, from QApplication creation)\n",
+                        static_cast<double>(startClock.elapsed()));
+            std::fflush(stdout);
+            app.quit();
+        });
+    }
+    RunController *runner = window.runController();
+    if (parser.isSet(run)) {
+        QTimer::singleShot(0, &window, [&window] { window.buildAndRun(); });
+        // Scripted actions are timed from the moment the run actually starts.
+        QObject::connect(runner, &RunController::phaseChanged, &window, [&](RunController::Phase phase) {
+            if (phase != RunController::Phase::Running || runner->property("ksStarted").toBool())
+                return;
+            runner->setProperty("ksStarted", true);
+            if (parser.isSet(play)) {
+                const int at = static_cast<int>(parser.value(play).toDouble() * 1000);
+                QTimer::singleShot(at, &window, [runner] { runner->setButton(0, true); });
+                QTimer::singleShot(at + 300, &window, [runner] { runner->setButton(0, false); });
+            }
+            if (parser.isSet(probe)) {
+                const QString path = parser.value(probe);
+                // Pause first so the robot stands still for the screenshot taken after the probe.
+                QTimer::singleShot(static_cast<int>(parser.value(probeAt).toDouble() * 1000), &window,
+                                   [&window, runner, path] {
+                                       runner->pause();
+                                       QTimer::singleShot(300, &window, [&window, path] { writeProbe(window, path); });
+                                   });
+            }
+            if (parser.isSet(fps)) {
+                const double seconds = parser.value(fps).toDouble();
+                const quint64 frames0 = window.simView()->framesPainted();
+                const double cpu0 = cpuSeconds();
+                QElapsedTimer *wall = new QElapsedTimer;
+                wall->start();
+                QTimer::singleShot(static_cast<int>(seconds * 1000), &window, [&window, frames0, cpu0, wall] {
+                    const double dt = wall->elapsed() / 1000.0;
+                    const double frames = static_cast<double>(window.simView()->framesPainted() - frames0);
+                    std::printf("fps: %.1f frames/s over %.1f s; CPU %.1f %% of one core; RTF %.2f; rows %zu\n",
+                                frames / dt, dt, 100.0 * (cpuSeconds() - cpu0) / dt,
+                                window.runController()->realTimeFactor(), window.runController()->rows().size());
+                    std::fflush(stdout);
+                    delete wall;
+                });
+            }
+        });
+    }
+    if (parser.isSet(quitAfter))
+        QTimer::singleShot(static_cast<int>(parser.value(quitAfter).toDouble() * 1000), &app, [&window] {
+            window.close();
+        });
+    return app.exec();
+}
+
+} // namespace ks::app

@@ -1,0 +1,348 @@
+// main_window.cpp - construction of the window: editor, docks, menus, run toolbar, remembered layout.
+#include "gui/main_window.h"
+
+#include "code/code_editor.h"
+#include "code/find_bar.h"
+#include "gui/console_panel.h"
+#include "gui/diagnostics_panel.h"
+#include "gui/plot_panel.h"
+#include "gui/requirements_panel.h"
+#include "gui/run_controller.h"
+#include "gui/sensor_panel.h"
+#include "gui/sim_view.h"
+#include "gui/workspace.h"
+#include "gui/world_document.h"
+#include "gui/world_edit_tool.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace ks::app {
+
+MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
+    : QMainWindow(parent), m_options(options), m_workspace(new Workspace(this)),
+      m_run(new RunController(this)), m_worldDoc(new WorldDocument(this)),
+      m_autosaveTimer(new QTimer(this))
+{
+    setObjectName(QStringLiteral("KobukiStudioMainWindow"));
+    m_ask = [this](const QString &title, const QString &question) {
+        return QMessageBox::question(this, title, question) == QMessageBox::Yes;
+    };
+    m_warn = [this](const QString &title, const QString &message) {
+        QMessageBox::warning(this, title, message);
+    };
+    createEditor();
+    createDocks();
+    createActions();
+    createRunToolBar();
+    connectRun();
+    connect(m_workspace, &Workspace::changedOnDisk, this, &MainWindow::onChangedOnDisk);
+    m_autosaveTimer->setInterval(options.autosaveInterval_ms);
+    connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    m_autosaveTimer->start();
+    resize(1440, 900);
+    statusBar()->showMessage(tr("Ready"));
+    if (m_worldBox->count() > 0)
+        selectWorld(QStringLiteral("obstacle-front"));
+    if (options.restoreSession)
+        restoreLayout();
+    updateTitle();
+    updateRunActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createEditor()
+{
+    auto *central = new QWidget(this);
+    auto *layout = new QVBoxLayout(central);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    m_tabs = new QTabWidget(central);
+    m_tabs->setDocumentMode(true);
+    m_editor = new ks::editor::CodeEditor(m_tabs);
+    m_tabs->addTab(m_editor, tr("Controller (C)"));
+    layout->addWidget(m_tabs, 1);
+    m_findBar = new ks::editor::FindBar(central);
+    m_findBar->setEditor(m_editor);
+    layout->addWidget(m_findBar);
+    setCentralWidget(central);
+    connect(m_editor, &QsciScintilla::modificationChanged, this, &MainWindow::updateTitle);
+}
+
+void MainWindow::createDocks()
+{
+    auto dock = [this](const QString &title, const char *name, QWidget *widget, Qt::DockWidgetArea area) {
+        auto *d = new QDockWidget(title, this);
+        d->setObjectName(QLatin1String(name));
+        d->setWidget(widget);
+        addDockWidget(area, d);
+        return d;
+    };
+    // Simulation view with the world editor's tool bar above it (shown in edit mode only).
+    auto *simBox = new QWidget(this);
+    auto *simLayout = new QVBoxLayout(simBox);
+    simLayout->setContentsMargins(0, 0, 0, 0);
+    simLayout->setSpacing(0);
+    auto *editBar = m_worldEditBar = new QToolBar(tr("World editor"), simBox);
+    editBar->setObjectName(QStringLiteral("worldEditBar"));
+    simLayout->addWidget(editBar);
+    m_simView = new SimView(simBox);
+    simLayout->addWidget(m_simView, 1);
+    auto *tool = m_editTool = new WorldEditTool(m_worldDoc, this);
+    auto *modes = new QActionGroup(this);
+    const std::pair<WorldEditTool::Mode, QString> modeNames[] = {
+        {WorldEditTool::Mode::Select, tr("Select")},
+        {WorldEditTool::Mode::AddBox, tr("Add box")},
+        {WorldEditTool::Mode::AddCylinder, tr("Add cylinder")},
+        {WorldEditTool::Mode::DrawFloor, tr("Draw floor")},
+        {WorldEditTool::Mode::DrawHole, tr("Draw hole")},
+        {WorldEditTool::Mode::DrawRamp, tr("Draw ramp")}};
+    for (const auto &[mode, name] : modeNames) {
+        QAction *a = editBar->addAction(name);
+        a->setCheckable(true);
+        a->setChecked(mode == WorldEditTool::Mode::Select);
+        a->setData(static_cast<int>(mode));
+        modes->addAction(a);
+        const WorldEditTool::Mode m = mode;
+        connect(a, &QAction::triggered, tool, [tool, m] { tool->setMode(m); });
+    }
+    connect(tool, &WorldEditTool::modeChanged, this, [modes](WorldEditTool::Mode mode) {
+        for (QAction *a : modes->actions())
+            a->setChecked(a->data().toInt() == static_cast<int>(mode));
+    });
+    editBar->addSeparator();
+    QAction *del = editBar->addAction(tr("Delete"), tool, &WorldEditTool::deleteSelection);
+    del->setToolTip(tr("Delete the selected obstacle, hole or ramp (Del)"));
+    QAction *undo = m_worldDoc->undoStack()->createUndoAction(this, tr("Undo"));
+    QAction *redo = m_worldDoc->undoStack()->createRedoAction(this, tr("Redo"));
+    editBar->addAction(undo);
+    editBar->addAction(redo);
+    editBar->addSeparator();
+    editBar->addAction(tr("Save world as..."), this, &MainWindow::onSaveWorldAs);
+    editBar->setVisible(false);
+    m_simView->setWorld(&m_worldDoc->world());
+    connect(m_worldDoc, &WorldDocument::changed, this, [this] {
+        if (m_run->phase() == RunController::Phase::Idle || m_run->rows().empty())
+            m_simView->showStartPose();
+        m_simView->update();
+    });
+
+    QDockWidget *sim = dock(tr("Simulation"), "simulationDock", simBox, Qt::RightDockWidgetArea);
+    m_sensors = new SensorPanel(this);
+    QDockWidget *sensors = dock(tr("Sensors"), "sensorsDock", m_sensors, Qt::RightDockWidgetArea);
+    m_requirements = new RequirementsPanel(this);
+    QDockWidget *reqs = dock(tr("Requirements"), "requirementsDock", m_requirements, Qt::RightDockWidgetArea);
+    m_console = new ConsolePanel(this);
+    QDockWidget *console = dock(tr("Console"), "consoleDock", m_console, Qt::BottomDockWidgetArea);
+    m_diagnostics = new DiagnosticsPanel(this);
+    QDockWidget *diags = dock(tr("Diagnostics"), "diagnosticsDock", m_diagnostics, Qt::BottomDockWidgetArea);
+    m_plots = new PlotPanel(this);
+    m_plots->setRows(&m_run->rows());
+    QDockWidget *plots = dock(tr("Plots"), "plotsDock", m_plots, Qt::BottomDockWidgetArea);
+    splitDockWidget(sim, sensors, Qt::Horizontal);
+    tabifyDockWidget(sensors, reqs);
+    sensors->raise();
+    splitDockWidget(console, plots, Qt::Horizontal);
+    tabifyDockWidget(console, diags);
+    console->raise();
+    resizeDocks({sim, sensors}, {560, 300}, Qt::Horizontal);
+    resizeDocks({console}, {230}, Qt::Vertical);
+    connect(m_diagnostics, &DiagnosticsPanel::activated, this, &MainWindow::onDiagnosticActivated);
+}
+
+void MainWindow::createActions()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New from template..."), QKeySequence::New, this, &MainWindow::onNewAction);
+    file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::onOpenAction);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    rebuildRecentMenu();
+    file->addSeparator();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
+    file->addAction(tr("Save &as..."), QKeySequence::SaveAs, this, &MainWindow::onSaveAsAction);
+    file->addSeparator();
+    file->addAction(tr("Open &world..."), this, &MainWindow::onOpenWorldFile);
+    file->addAction(tr("Save world as..."), this, &MainWindow::onSaveWorldAs);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(tr("&Undo"), QKeySequence::Undo, m_editor, &QsciScintilla::undo);
+    edit->addAction(tr("&Redo"), QKeySequence::Redo, m_editor, &QsciScintilla::redo);
+    edit->addSeparator();
+    edit->addAction(tr("&Find..."), QKeySequence::Find, this, [this] { m_findBar->activate(false); });
+    edit->addAction(tr("Find and &replace..."), QKeySequence(tr("Ctrl+H")), this,
+                    [this] { m_findBar->activate(true); });
+    edit->addAction(tr("Find &next"), QKeySequence::FindNext, this, [this] { m_findBar->findNext(false); });
+    edit->addAction(tr("Find &previous"), QKeySequence::FindPrevious, this,
+                    [this] { m_findBar->findNext(true); });
+    edit->addAction(tr("&Complete"), QKeySequence(tr("Ctrl+Space")), m_editor,
+                    &QsciScintilla::autoCompleteFromAll);
+    edit->addAction(tr("Go to next &diagnostic"), QKeySequence(tr("Alt+Down")), this, [this] {
+        const int current = m_diagnostics->currentIndex().row();
+        m_diagnostics->activateRow(current + 1 < m_diagnostics->topLevelItemCount() ? current + 1 : 0);
+    });
+
+    QMenu *run = menuBar()->addMenu(tr("&Run"));
+    m_runAction = run->addAction(tr("&Build && Run"), QKeySequence(Qt::Key_F5), this, &MainWindow::buildAndRun);
+    m_runAction->setToolTip(tr("Save, compile and run the controller in the simulator (F5)"));
+    m_pauseAction = run->addAction(tr("&Pause"), QKeySequence(Qt::Key_F6), this, &MainWindow::togglePause);
+    m_stepAction = run->addAction(tr("&Step one tick"), QKeySequence(Qt::Key_F10), this, &MainWindow::stepTick);
+    m_stepAction->setToolTip(tr("Advance one control tick (80 ms in the robot profile) (F10)"));
+    m_resetAction = run->addAction(tr("&Reset"), QKeySequence(tr("Shift+F5")), this, &MainWindow::resetRun);
+    m_resetAction->setToolTip(tr("Restart the run from the start pose; world edits are kept"));
+    run->addSeparator();
+    QAction *bp = run->addAction(tr("Toggle &breakpoint"), QKeySequence(Qt::Key_F9), this,
+                                 [this] { m_editor->toggleBreakpoint(m_editor->currentLine()); });
+    bp->setToolTip(tr("Breakpoints are shown in the margin; stopping at them comes with the debugger"));
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget *d : findChildren<QDockWidget *>())
+        m_viewMenu->addAction(d->toggleViewAction());
+    m_viewMenu->addSeparator();
+    m_followAction = m_viewMenu->addAction(tr("&Follow the robot"));
+    m_followAction->setCheckable(true);
+    connect(m_followAction, &QAction::toggled, m_simView, &SimView::setFollow);
+    connect(m_simView, &SimView::followChanged, m_followAction, &QAction::setChecked);
+    QAction *trail = m_viewMenu->addAction(tr("Show path &trail"));
+    trail->setCheckable(true);
+    trail->setChecked(true);
+    connect(trail, &QAction::toggled, m_simView, &SimView::setTrailVisible);
+    m_viewMenu->addAction(tr("Fit &world"), m_simView, &SimView::fitWorld);
+    m_editWorldAction = m_viewMenu->addAction(tr("&Edit world"));
+    m_editWorldAction->setCheckable(true);
+    connect(m_editWorldAction, &QAction::toggled, this, &MainWindow::setWorldEditMode);
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Kobuki Studio"), this, [this] {
+        QMessageBox::about(this, tr("About Kobuki Studio"),
+                           tr("Kobuki Studio %1\nA teaching IDE for Kobuki navigation in C.")
+                               .arg(QApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::createRunToolBar()
+{
+    QToolBar *bar = addToolBar(tr("Run"));
+    bar->setObjectName(QStringLiteral("runToolBar"));
+    bar->addAction(m_runAction);
+    bar->addAction(m_pauseAction);
+    bar->addAction(m_stepAction);
+    bar->addAction(m_resetAction);
+    bar->addSeparator();
+    bar->addWidget(new QLabel(tr(" Speed "), bar));
+    m_speedBox = new QComboBox(bar);
+    for (double f : {0.25, 0.5, 1.0, 2.0, 5.0, 10.0})
+        m_speedBox->addItem(QStringLiteral("×%1").arg(f), f);
+    m_speedBox->addItem(tr("max"), 0.0);
+    m_speedBox->setCurrentIndex(2);
+    m_speedBox->setToolTip(tr("Simulated time per wall-clock time"));
+    connect(m_speedBox, &QComboBox::currentIndexChanged, this,
+            [this](int i) { m_run->setSpeed(m_speedBox->itemData(i).toDouble()); });
+    bar->addWidget(m_speedBox);
+    m_rtfLabel = new QLabel(bar);
+    m_rtfLabel->setMinimumWidth(90);
+    m_rtfLabel->setToolTip(tr("Measured real-time factor"));
+    bar->addWidget(m_rtfLabel);
+    m_timeLabel = new QLabel(bar);
+    m_timeLabel->setMinimumWidth(80);
+    bar->addWidget(m_timeLabel);
+    bar->addSeparator();
+    bar->addWidget(new QLabel(tr(" World "), bar));
+    m_worldBox = new QComboBox(bar);
+    m_worldBox->setMinimumContentsLength(18);
+    for (const auto &w : ks::sim::bundledWorlds())
+        m_worldBox->addItem(QString::fromStdString(w.title.empty() ? w.name : w.title),
+                            QString::fromStdString(w.path));
+    for (int i = 0; i < m_worldBox->count(); ++i)
+        m_worldBox->setItemData(i, QFileInfo(m_worldBox->itemData(i).toString()).completeBaseName(),
+                                Qt::UserRole + 1);
+    connect(m_worldBox, &QComboBox::activated, this, [this](int i) {
+        selectWorld(m_worldBox->itemData(i, Qt::UserRole + 1).toString());
+    });
+    bar->addWidget(m_worldBox);
+    bar->addWidget(new QLabel(tr(" Profile "), bar));
+    m_profileBox = new QComboBox(bar);
+    m_profileBox->addItem(tr("robot"), static_cast<int>(KS_PROFILE_ROBOT));
+    m_profileBox->addItem(tr("cybersim"), static_cast<int>(KS_PROFILE_CYBERSIM));
+    m_profileBox->setToolTip(tr("robot: the myRIO loop (80 ms, wrapped angle); cybersim: the course's "
+                                "old simulator (50 ms, cumulative angle, automatic Play press)"));
+    bar->addWidget(m_profileBox);
+    bar->addWidget(new QLabel(tr(" Seed "), bar));
+    m_seedBox = new QSpinBox(bar);
+    m_seedBox->setRange(0, 1000000);
+    m_seedBox->setValue(1);
+    m_seedBox->setToolTip(tr("Seed of the sensor noise: the same seed gives the same run"));
+    bar->addWidget(m_seedBox);
+    bar->addSeparator();
+    bar->addAction(m_followAction);
+    bar->addAction(m_editWorldAction);
+    connect(m_profileBox, &QComboBox::currentIndexChanged, this, [this](int i) {
+        m_workspace->setSetting(QStringLiteral("profile"), m_profileBox->itemText(i));
+    });
+    connect(m_seedBox, &QSpinBox::valueChanged, this,
+            [this](int v) { m_workspace->setSetting(QStringLiteral("seed"), v); });
+}
+
+void MainWindow::restoreLayout()
+{
+    QSettings s;
+    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    const QString last = s.value(QStringLiteral("workspace/last")).toString();
+    if (!last.isEmpty() && QFileInfo::exists(last))
+        openController(last);
+}
+
+void MainWindow::saveLayout()
+{
+    if (!m_options.restoreSession)
+        return;
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    s.setValue(QStringLiteral("workspace/last"), m_workspace->controllerPath());
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_run->stop();
+    saveLayout();
+    event->accept();
+}
+
+void MainWindow::setWorldEditMode(bool on)
+{
+    if (m_editWorldAction->isChecked() != on)
+        m_editWorldAction->setChecked(on);
+    m_worldEditBar->setVisible(on);
+    m_simView->setEditTool(on ? m_editTool : nullptr);
+    if (on && m_run->phase() == RunController::Phase::Running) {
+        m_run->pause();
+        m_console->appendLine(tr("World editing: the run is paused; edits take effect at Reset."),
+                              ConsolePanel::Kind::Event);
+    }
+}
+
+} // namespace ks::app

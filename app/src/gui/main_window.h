@@ -1,0 +1,168 @@
+// main_window.h - the IDE window: code editor, simulation view, controls, sensors, plots, console, docks.
+#pragma once
+
+#include <functional>
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include "ks/sim/debug_draw.h"   // before simulation.h, which uses DebugDraw
+#include "ks/sim/simulation.h"
+
+class QAction;
+class QComboBox;
+class QDockWidget;
+class QLabel;
+class QSpinBox;
+class QTabWidget;
+class QTimer;
+class QToolBar;
+
+namespace ks::editor {
+class CodeEditor;
+class FindBar;
+} // namespace ks::editor
+
+namespace ks::app {
+
+class ConsolePanel;
+class DiagnosticsPanel;
+class PlotPanel;
+class RequirementsPanel;
+class RunController;
+class SensorPanel;
+class SimView;
+class WorldDocument;
+class WorldEditTool;
+class Workspace;
+
+/** How the window starts (tests turn off everything that touches the user's settings). */
+struct MainWindowOptions {
+    bool restoreSession = true;     ///< reopen the last workspace and layout from QSettings
+    int autosaveInterval_ms = 5000; ///< sidecar autosave period
+};
+
+/**
+ * The main window. It wires panels together and holds no simulation logic: the simulation runs
+ * in a worker process behind RunController and is drawn through ks::sim::DebugDraw.
+ */
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(const MainWindowOptions &options = {}, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    /** Asks a yes/no question (tests replace it; default: a modal QMessageBox). */
+    using Asker = std::function<bool(const QString &title, const QString &question)>;
+    void setAsker(Asker asker) { m_ask = std::move(asker); }
+    /** Shows an error (tests replace it; default: a modal QMessageBox). */
+    using Warner = std::function<void(const QString &title, const QString &message)>;
+    void setWarner(Warner warner) { m_warn = std::move(warner); }
+
+    // ---- files and workspace ----
+    /** Creates a workspace in `folder` from the bundled template and opens it. */
+    bool newFromTemplate(const QString &folder);
+    /** Opens a controller .c (its folder is the workspace); offers autosave recovery. */
+    bool openController(const QString &path);
+    bool save();
+    bool saveAs(const QString &path);
+    /** Writes the editor text to the sidecar now (the timer does this periodically). */
+    void autosaveNow();
+    QStringList recentFiles() const;
+
+    // ---- run ----
+    /** Saves, compiles off the GUI thread, then starts the simulation (F5). */
+    void buildAndRun();
+    void togglePause();
+    void stepTick();
+    void resetRun();
+    void setSpeed(double factor);  ///< 0 = as fast as possible
+    /** Selects a bundled world by name; false if unknown. */
+    bool selectWorld(const QString &name);
+    void setWorldEditMode(bool on);
+    /** Opens a world file and makes it the current world (also listed in the world chooser). */
+    bool openWorldFile(const QString &path);
+    /** Saves the (edited) current world as a world file. */
+    bool saveWorldAs(const QString &path);
+
+    // ---- parts (for tests and the integration of later panels) ----
+    ks::editor::CodeEditor *editor() const { return m_editor; }
+    ks::editor::FindBar *findBar() const { return m_findBar; }
+    Workspace *workspace() const { return m_workspace; }
+    DiagnosticsPanel *diagnosticsPanel() const { return m_diagnostics; }
+    ConsolePanel *consolePanel() const { return m_console; }
+    SimView *simView() const { return m_simView; }
+    SensorPanel *sensorPanel() const { return m_sensors; }
+    PlotPanel *plotPanel() const { return m_plots; }
+    RequirementsPanel *requirementsPanel() const { return m_requirements; }
+    RunController *runController() const { return m_run; }
+    WorldDocument *worldDocument() const { return m_worldDoc; }
+    WorldEditTool *worldEditTool() const { return m_editTool; }
+    QTabWidget *editorTabs() const { return m_tabs; }
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void createEditor();
+    void createDocks();
+    void createActions();
+    void createRunToolBar();
+    void restoreLayout();
+    void saveLayout();
+    void updateTitle();
+    void addRecentFile(const QString &path);
+    void rebuildRecentMenu();
+    bool maybeSave();
+    void onChangedOnDisk(const QString &path);
+    void onOpenAction();
+    void onNewAction();
+    void onSaveAsAction();
+    void loadWorkspaceSettings();
+    void connectRun();
+    void onBuildFinished(bool ok);
+    void onRowsAppended();
+    void onDiagnosticActivated(const QString &file, int line, int column);
+    void updateRunActions();
+    void onOpenWorldFile();
+    void onSaveWorldAs();
+    QStringList stateNamesFromSource() const;
+    ks::sim::SimConfig simConfig() const;
+
+    MainWindowOptions m_options;
+    Asker m_ask;
+    Warner m_warn;
+    Workspace *m_workspace = nullptr;
+    QTabWidget *m_tabs = nullptr;
+    ks::editor::CodeEditor *m_editor = nullptr;
+    ks::editor::FindBar *m_findBar = nullptr;
+    DiagnosticsPanel *m_diagnostics = nullptr;
+    ConsolePanel *m_console = nullptr;
+    SimView *m_simView = nullptr;
+    SensorPanel *m_sensors = nullptr;
+    PlotPanel *m_plots = nullptr;
+    RequirementsPanel *m_requirements = nullptr;
+    RunController *m_run = nullptr;
+    WorldDocument *m_worldDoc = nullptr;
+    WorldEditTool *m_editTool = nullptr;
+    QToolBar *m_worldEditBar = nullptr;
+    size_t m_trailFed = 0;   ///< rows already added to the view's trail
+    QTimer *m_autosaveTimer = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QMenu *m_viewMenu = nullptr;
+    QAction *m_runAction = nullptr;
+    QAction *m_pauseAction = nullptr;
+    QAction *m_stepAction = nullptr;
+    QAction *m_resetAction = nullptr;
+    QAction *m_followAction = nullptr;
+    QAction *m_editWorldAction = nullptr;
+    QComboBox *m_speedBox = nullptr;
+    QComboBox *m_profileBox = nullptr;
+    QComboBox *m_worldBox = nullptr;
+    QSpinBox *m_seedBox = nullptr;
+    QLabel *m_rtfLabel = nullptr;
+    QLabel *m_timeLabel = nullptr;
+    bool m_reloadPromptOpen = false;
+};
+
+} // namespace ks::app

@@ -1,0 +1,182 @@
+// main_window_run.cpp - the run wiring: build, pace, rows to view/sensors/plots, diagnostics to the editor.
+#include "gui/main_window.h"
+
+#include "code/code_editor.h"
+#include "gui/console_panel.h"
+#include "gui/diagnostics_panel.h"
+#include "gui/plot_panel.h"
+#include "gui/run_controller.h"
+#include "gui/sensor_panel.h"
+#include "gui/sim_view.h"
+#include "gui/workspace.h"
+#include "gui/world_document.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QSpinBox>
+#include <QTimer>
+
+namespace ks::app {
+namespace {
+bool sameFile(const QString &a, const QString &b)
+{
+    const QFileInfo fa(a), fb(b);
+    if (fa.exists() && fb.exists())
+        return fa.canonicalFilePath() == fb.canonicalFilePath();
+    return fa.absoluteFilePath() == fb.absoluteFilePath();
+}
+} // namespace
+
+void MainWindow::connectRun()
+{
+    connect(m_run, &RunController::buildFinished, this, &MainWindow::onBuildFinished);
+    connect(m_run, &RunController::rowsAppended, this, &MainWindow::onRowsAppended);
+    connect(m_run, &RunController::rowsCleared, this, [this] {
+        m_trailFed = 0;
+        m_simView->clearTrail();
+        m_simView->showStartPose();
+        m_plots->rowsChanged();
+    });
+    connect(m_run, &RunController::phaseChanged, this, &MainWindow::updateRunActions);
+    connect(m_run, &RunController::consoleLine, this,
+            [this](double t, const QString &text) { m_console->appendLine(text, ConsolePanel::Kind::Output, t); });
+    connect(m_run, &RunController::runEvent, this, [this](const QString &text, bool error) {
+        m_console->appendLine(text, error ? ConsolePanel::Kind::Error : ConsolePanel::Kind::Event);
+    });
+    connect(m_simView, &SimView::buttonChanged, this, [this](int button, bool down) {
+        m_run->setButton(button, down);
+        if (m_run->phase() != RunController::Phase::Running && m_run->phase() != RunController::Phase::Paused &&
+            down)
+            m_console->appendLine(tr("Press Build & Run (F5) first: the buttons act on a running controller."),
+                                  ConsolePanel::Kind::Event);
+    });
+    auto *status = new QTimer(this);
+    status->setInterval(250);
+    connect(status, &QTimer::timeout, this, [this] {
+        const bool running = m_run->phase() == RunController::Phase::Running;
+        m_rtfLabel->setText(running ? tr("RTF %1").arg(m_run->realTimeFactor(), 0, 'f', 2) : QString());
+        m_timeLabel->setText(m_run->rows().empty() ? QString()
+                                                   : tr("t = %1 s").arg(m_run->rows().back().t_s, 0, 'f', 2));
+    });
+    status->start();
+}
+
+ks::sim::SimConfig MainWindow::simConfig() const
+{
+    ks::sim::SimConfig config;
+    config.profile = static_cast<KsProfile>(m_profileBox->currentData().toInt());
+    config.seed = static_cast<uint64_t>(m_seedBox->value());
+    // Interactive runs: the student presses Play; no scripted presses from the world.
+    config.useWorldPresses = false;
+    return config;
+}
+
+void MainWindow::buildAndRun()
+{
+    if (!m_workspace->isOpen()) {
+        m_warn(tr("Build & Run"), tr("Open a controller or create one from the template first (File menu)."));
+        return;
+    }
+    if (m_editor->isModified() && !save())
+        return;
+    setWorldEditMode(false);
+    m_editor->setMarkers({});
+    m_diagnostics->setDiagnostics({});
+    m_run->buildAndRun(m_workspace->controllerPath(), m_worldDoc->world(), simConfig());
+    updateRunActions();
+}
+
+void MainWindow::onBuildFinished(bool ok)
+{
+    const auto &build = m_run->lastBuild();
+    m_diagnostics->setDiagnostics(build.diagnostics);
+    QList<ks::editor::CodeMarker> markers;
+    for (const auto &d : build.diagnostics) {
+        if (d.severity == ks::sim::Severity::Note ||
+            !sameFile(QString::fromStdString(d.file), m_workspace->controllerPath()))
+            continue;
+        markers.push_back({d.line, d.column, d.severity == ks::sim::Severity::Error,
+                           QString::fromStdString(d.message)});
+    }
+    m_editor->setMarkers(markers);
+    if (!ok) {
+        if (!build.compilerOutput.empty())
+            for (const QString &line : QString::fromStdString(build.compilerOutput).split(QLatin1Char('\n')))
+                if (!line.isEmpty())
+                    m_console->appendLine(line, ConsolePanel::Kind::Output);
+        if (auto *dock = qobject_cast<QDockWidget *>(m_diagnostics->parentWidget())) {
+            dock->show();
+            dock->raise();
+        }
+        if (!build.diagnostics.empty())
+            m_diagnostics->activateRow(0);
+    }
+    updateRunActions();
+}
+
+void MainWindow::onRowsAppended()
+{
+    const auto &rows = m_run->rows();
+    if (rows.empty())
+        return;
+    if (m_trailFed < rows.size()) {
+        m_simView->appendTrail(rows.data() + m_trailFed, rows.size() - m_trailFed);
+        m_trailFed = rows.size();
+    }
+    m_simView->setRow(rows.back());
+    m_sensors->setRow(rows.back());
+    m_plots->rowsChanged();
+}
+
+void MainWindow::onDiagnosticActivated(const QString &file, int line, int column)
+{
+    if (!file.isEmpty() && m_workspace->isOpen() && !sameFile(file, m_workspace->controllerPath())) {
+        m_console->appendLine(tr("%1:%2 is not the open controller").arg(file).arg(line), ConsolePanel::Kind::Event);
+        return;
+    }
+    m_editor->goToLine(line, column);
+}
+
+void MainWindow::togglePause()
+{
+    if (m_run->phase() == RunController::Phase::Running)
+        m_run->pause();
+    else if (m_run->phase() == RunController::Phase::Paused)
+        m_run->resume();
+}
+
+void MainWindow::stepTick() { m_run->step(); }
+
+void MainWindow::resetRun()
+{
+    if (m_run->lastBuild().ok) {
+        m_run->reset(m_worldDoc->world(), simConfig());
+    } else {
+        m_simView->clearTrail();
+        m_simView->showStartPose();
+    }
+}
+
+void MainWindow::setSpeed(double factor)
+{
+    const int i = m_speedBox->findData(factor);
+    if (i >= 0)
+        m_speedBox->setCurrentIndex(i);
+    m_run->setSpeed(factor);
+}
+
+void MainWindow::updateRunActions()
+{
+    const auto phase = m_run->phase();
+    const bool live = phase == RunController::Phase::Running || phase == RunController::Phase::Paused;
+    m_runAction->setEnabled(phase != RunController::Phase::Building);
+    m_pauseAction->setEnabled(live);
+    m_pauseAction->setText(phase == RunController::Phase::Paused ? tr("&Resume") : tr("&Pause"));
+    m_stepAction->setEnabled(live);
+    m_resetAction->setEnabled(m_run->lastBuild().ok && phase != RunController::Phase::Building);
+}
+
+} // namespace ks::app

@@ -1,0 +1,105 @@
+// run_controller.h - builds the controller off the GUI thread and paces an InteractiveRun worker in real time.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTemporaryDir>
+
+#include "ks/sim/debug_draw.h"   // before simulation.h, which uses DebugDraw
+#include "ks/sim/isolated_run.h"
+#include "ks/sim/world.h"
+
+class QTimer;
+template <typename T> class QFutureWatcher;
+
+namespace ks::app {
+
+/**
+ * The IDE's run loop. Compiles with ks::sim::buildController on a thread pool, then drives a
+ * ks::sim::InteractiveRun (student code lives in the worker process, never here) at a chosen
+ * speed from a frame timer. Keeps every row received so far for plots, sensors and export.
+ */
+class RunController : public QObject {
+    Q_OBJECT
+public:
+    enum class Phase { Idle, Building, Running, Paused, Ended };
+    Q_ENUM(Phase)
+
+    explicit RunController(QObject *parent = nullptr);
+    ~RunController() override;
+
+    /** Compiles `sourcePath`, then runs it in `world` with `config` (replaces a current run). */
+    void buildAndRun(const QString &sourcePath, const ks::sim::WorldDef &world,
+                     const ks::sim::SimConfig &config);
+    /** Restarts the last build from t = 0 in `world` (edits survive), keeping run/pause. */
+    void reset(const ks::sim::WorldDef &world, const ks::sim::SimConfig &config);
+    /** Ends the worker; rows stay for inspection. */
+    void stop();
+    void pause();
+    void resume();
+    /** One control tick while paused (F10). */
+    void step();
+    /** Speed factor of simulated to wall time; 0 = as fast as the worker goes. */
+    void setSpeed(double factor);
+    double speed() const { return m_speed; }
+    /** Virtual button press (down) or release of B0..B2 in the running simulation. */
+    void setButton(int button, bool down);
+    bool buttonDown(int button) const;
+
+    Phase phase() const { return m_phase; }
+    const std::vector<ks::sim::TraceRow> &rows() const { return m_rows; }
+    const ks::sim::ControllerBuild &lastBuild() const { return m_build; }
+    /** Measured simulated seconds per wall second over the last second of running. */
+    double realTimeFactor() const { return m_rtf; }
+    /** Frame period of the pacing timer, ms (60 Hz by default). */
+    void setFramePeriod(int ms);
+
+signals:
+    void phaseChanged(ks::app::RunController::Phase phase);
+    /** Compilation ended; lastBuild() has the diagnostics and the compiler output. */
+    void buildFinished(bool ok);
+    /** New rows were appended to rows(). */
+    void rowsAppended();
+    /** rows() was cleared (new run or reset). */
+    void rowsCleared();
+    /** A line the controller printed. */
+    void consoleLine(double t_s, const QString &text);
+    /** A run event for the console ("started", "paused", "abnormal termination ..."). */
+    void runEvent(const QString &text, bool error);
+
+private:
+    void setPhase(Phase phase);
+    bool startWorker(const ks::sim::WorldDef &world, const ks::sim::SimConfig &config);
+    void onBuilt();
+    void onFrame();
+    void collect(std::vector<ks::sim::TraceRow> rows);
+    void checkEnded();
+
+    Phase m_phase = Phase::Idle;
+    double m_speed = 1.0;
+    ks::sim::ControllerBuild m_build;
+    std::unique_ptr<ks::sim::InteractiveRun> m_runner;
+    std::unique_ptr<QTemporaryDir> m_worldDir;
+    std::vector<ks::sim::TraceRow> m_rows;
+    ks::sim::WorldDef m_pendingWorld;
+    ks::sim::SimConfig m_pendingConfig;
+    ks::sim::SimConfig m_config;
+    QFutureWatcher<ks::sim::ControllerBuild> *m_buildWatcher = nullptr;
+    QTimer *m_frame = nullptr;
+    QElapsedTimer m_clock;
+    double m_lastFrame_s = 0.0;
+    double m_tickDebt = 0.0;       ///< ticks owed to the pacing but not yet requested
+    uint64_t m_requested = 0;      ///< ticks asked from the worker
+    int m_stepsPending = 0;
+    bool m_buttons[3] = {false, false, false};
+    // real-time factor window
+    double m_rtfWallStart_s = 0.0;
+    double m_rtfSimStart_s = 0.0;
+    double m_rtf = 0.0;
+};
+
+} // namespace ks::app

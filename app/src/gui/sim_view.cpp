@@ -1,0 +1,399 @@
+// sim_view.cpp - the QPainter sink of ks::sim::DebugDraw and the view's navigation and button overlays.
+#include "gui/sim_view.h"
+
+#include "gui/world_edit_tool.h"
+#include "ks/sim/debug_draw.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace ks::app {
+namespace {
+
+QColor toQColor(ks::sim::Color c) { return QColor(c.r, c.g, c.b, c.a); }
+
+/** DebugDraw onto a QPainter; world metres (y up) to widget pixels (y down). */
+class PainterDraw final : public ks::sim::DebugDraw {
+public:
+    PainterDraw(QPainter &painter, const SimView &view) : m_p(painter), m_view(view) {}
+
+    void polygon(const ks::sim::Polygon &points, ks::sim::Color fill, ks::sim::Color outline,
+                 ks::sim::DrawRole role) override
+    {
+        QPolygonF poly;
+        poly.reserve(static_cast<int>(points.size()));
+        for (const auto &pt : points)
+            poly << m_view.worldToScreen(pt);
+        m_p.setBrush(fill.a ? QBrush(toQColor(fill)) : Qt::NoBrush);
+        m_p.setPen(outline.a ? QPen(toQColor(outline), 1.0) : Qt::NoPen);
+        m_p.drawPolygon(poly);
+        if (role == ks::sim::DrawRole::Robot)
+            robotFill = toQColor(fill);
+    }
+    void circle(ks::sim::Vec2 center, double radius_m, ks::sim::Color fill, ks::sim::Color outline,
+                ks::sim::DrawRole role) override
+    {
+        const double r = std::max(1.0, radius_m * m_view.scale());
+        m_p.setBrush(fill.a ? QBrush(toQColor(fill)) : Qt::NoBrush);
+        m_p.setPen(outline.a ? QPen(toQColor(outline), 1.0) : Qt::NoPen);
+        m_p.drawEllipse(m_view.worldToScreen(center), r, r);
+        if (role == ks::sim::DrawRole::Robot)
+            robotFill = toQColor(fill);
+    }
+    void segment(ks::sim::Vec2 a, ks::sim::Vec2 b, ks::sim::Color color, double width_m,
+                 ks::sim::DrawRole) override
+    {
+        QPen pen(toQColor(color), std::max(1.0, width_m * m_view.scale()));
+        pen.setCapStyle(Qt::RoundCap);
+        m_p.setPen(pen);
+        m_p.drawLine(m_view.worldToScreen(a), m_view.worldToScreen(b));
+    }
+    void point(ks::sim::Vec2 p, double size_px, ks::sim::Color color, ks::sim::DrawRole) override
+    {
+        m_p.setPen(Qt::NoPen);
+        m_p.setBrush(toQColor(color));
+        m_p.drawEllipse(m_view.worldToScreen(p), size_px / 2, size_px / 2);
+    }
+    void text(ks::sim::Vec2 p, const std::string &text, ks::sim::Color color,
+              ks::sim::DrawRole) override
+    {
+        m_p.setPen(toQColor(color));
+        m_p.drawText(m_view.worldToScreen(p) + QPointF(4, -4), QString::fromStdString(text));
+    }
+
+    QColor robotFill;
+
+private:
+    QPainter &m_p;
+    const SimView &m_view;
+};
+
+constexpr double kTrailStep_m = 0.005;
+constexpr int kButtonSize_px = 38;
+
+} // namespace
+
+SimView::SimView(QWidget *parent) : QWidget(parent)
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);
+    setMinimumSize(240, 200);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+SimView::~SimView() = default;
+
+void SimView::setWorld(const ks::sim::WorldDef *world)
+{
+    const bool first = m_world == nullptr;
+    m_world = world;
+    if (first)
+        fitWorld();
+    update();
+}
+
+void SimView::setRow(const ks::sim::TraceRow &row)
+{
+    m_row = row;
+    if (m_follow)
+        m_center = {row.pose.x_m, row.pose.y_m};
+    update();
+}
+
+void SimView::showStartPose()
+{
+    ks::sim::TraceRow row;
+    if (m_world)
+        row.pose = m_world->start;
+    row.accel = {0.0, 0.0, 1.0};
+    setRow(row);
+}
+
+void SimView::appendTrail(const ks::sim::TraceRow *rows, size_t count)
+{
+    for (size_t i = 0; i < count; ++i) {
+        const QPointF p(rows[i].pose.x_m, rows[i].pose.y_m);
+        if (m_trail.empty() || std::hypot(p.x() - m_trail.back().x(), p.y() - m_trail.back().y()) >=
+                                   kTrailStep_m)
+            m_trail.push_back(p);
+    }
+}
+
+void SimView::clearTrail()
+{
+    m_trail.clear();
+    update();
+}
+
+void SimView::setTrailVisible(bool on)
+{
+    m_trailVisible = on;
+    update();
+}
+
+void SimView::setFollow(bool on)
+{
+    if (m_follow == on)
+        return;
+    m_follow = on;
+    if (on)
+        m_center = {m_row.pose.x_m, m_row.pose.y_m};
+    emit followChanged(on);
+    update();
+}
+
+void SimView::setScale(double pxPerM)
+{
+    m_scale = std::clamp(pxPerM, 5.0, 4000.0);
+    update();
+}
+
+void SimView::fitWorld()
+{
+    if (!m_world)
+        return;
+    double minX = m_world->start.x_m - 1, maxX = m_world->start.x_m + 1;
+    double minY = m_world->start.y_m - 1, maxY = m_world->start.y_m + 1;
+    auto grow = [&](ks::sim::Vec2 p) {
+        minX = std::min(minX, p.x);
+        maxX = std::max(maxX, p.x);
+        minY = std::min(minY, p.y);
+        maxY = std::max(maxY, p.y);
+    };
+    for (const auto &floor : m_world->floors)
+        for (const auto &p : floor)
+            grow(p);
+    for (const auto &o : m_world->obstacles) {
+        const double r = std::max({o.size.x, o.size.y, 2 * o.radius_m}) / 2;
+        grow({o.center.x - r, o.center.y - r});
+        grow({o.center.x + r, o.center.y + r});
+    }
+    for (const auto &r : m_world->ramps)
+        for (const auto &p : r.outline)
+            grow(p);
+    m_center = {(minX + maxX) / 2, (minY + maxY) / 2};
+    const double w = std::max(1, width()), h = std::max(1, height());
+    setScale(0.9 * std::min(w / (maxX - minX), h / (maxY - minY)));
+}
+
+QPointF SimView::worldToScreen(ks::sim::Vec2 p) const
+{
+    return {width() / 2.0 + (p.x - m_center.x) * m_scale, height() / 2.0 - (p.y - m_center.y) * m_scale};
+}
+
+ks::sim::Vec2 SimView::screenToWorld(QPointF p) const
+{
+    return {m_center.x + (p.x() - width() / 2.0) / m_scale, m_center.y - (p.y() - height() / 2.0) / m_scale};
+}
+
+QRectF SimView::buttonRect(int button) const
+{
+    const double gap = 8;
+    return QRectF(gap + button * (kButtonSize_px + gap), height() - kButtonSize_px - gap,
+                  kButtonSize_px, kButtonSize_px);
+}
+
+void SimView::setButtonDown(int button, bool down)
+{
+    if (button >= 0 && button < 3) {
+        m_buttonDown[button] = down;
+        update();
+    }
+}
+
+void SimView::setEditTool(WorldEditTool *tool)
+{
+    m_tool = tool;
+    update();
+}
+
+void SimView::paintEvent(QPaintEvent *)
+{
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(rect(), QColor(58, 58, 64));   // outside every floor: a drop-off
+    PainterDraw sink(p, *this);
+    if (m_world) {
+        if (m_world->floors.empty())
+            p.fillRect(rect(), QColor(236, 232, 222));
+        ks::sim::drawWorld(*m_world, sink);
+    }
+    drawGrid(p);
+    if (m_trailVisible)
+        drawTrail(p);
+    if (m_world)
+        ks::sim::drawRobot(m_world->robot, m_row, sink);
+    m_robotFill = sink.robotFill;
+    if (m_tool)
+        m_tool->paintOverlay(p, *this);
+    drawScaleBar(p);
+    drawButtons(p);
+    ++m_frames;
+}
+
+void SimView::drawGrid(QPainter &p)
+{
+    // 1 m lines (0.1 m when zoomed in far enough), faint so the world stays readable.
+    const double step = m_scale > 600 ? 0.1 : 1.0;
+    const auto tl = screenToWorld(QPointF(0, 0));
+    const auto br = screenToWorld(QPointF(width(), height()));
+    p.setPen(QPen(QColor(0, 0, 0, 28), 1));
+    for (double x = std::floor(tl.x / step) * step; x <= br.x; x += step)
+        p.drawLine(worldToScreen({x, tl.y}), worldToScreen({x, br.y}));
+    for (double y = std::floor(br.y / step) * step; y <= tl.y; y += step)
+        p.drawLine(worldToScreen({tl.x, y}), worldToScreen({br.x, y}));
+}
+
+void SimView::drawTrail(QPainter &p)
+{
+    if (m_trail.size() < 2)
+        return;
+    QPolygonF line;
+    line.reserve(static_cast<int>(m_trail.size()));
+    for (const auto &pt : m_trail)
+        line << worldToScreen({pt.x(), pt.y()});
+    p.setPen(QPen(QColor(30, 110, 230, 200), 2));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(line);
+}
+
+void SimView::drawScaleBar(QPainter &p)
+{
+    double len_m = 1.0;
+    while (len_m * m_scale > 160)
+        len_m /= 10;
+    while (len_m * m_scale < 40)
+        len_m *= 2;
+    const double px = len_m * m_scale;
+    const QPointF a(width() - 16 - px, height() - 18);
+    p.setPen(QPen(Qt::white, 3));
+    p.drawLine(a, a + QPointF(px, 0));
+    p.setPen(QPen(Qt::black, 1));
+    p.drawLine(a, a + QPointF(px, 0));
+    p.drawText(QRectF(a.x(), a.y() - 18, px, 16), Qt::AlignCenter,
+               len_m >= 1 ? tr("%1 m").arg(len_m) : tr("%1 cm").arg(len_m * 100));
+}
+
+void SimView::drawButtons(QPainter &p)
+{
+    static const char *const names[] = {"B0", "B1", "B2"};
+    for (int b = 0; b < 3; ++b) {
+        const QRectF r = buttonRect(b);
+        const bool down = m_buttonDown[b];
+        p.setPen(QPen(QColor(20, 20, 20), 1.5));
+        p.setBrush(down ? QColor(250, 200, 40) : (b == 0 ? QColor(70, 170, 90) : QColor(200, 200, 200)));
+        p.drawEllipse(r.adjusted(down ? 2 : 0, down ? 2 : 0, down ? -2 : 0, down ? -2 : 0));
+        p.setPen(Qt::black);
+        if (b == 0) {
+            // Play/Pause glyph: the course's B0 starts and pauses the controller.
+            QPainterPath tri;
+            const QPointF c = r.center() + QPointF(-6, 0);
+            tri.moveTo(c + QPointF(-3, -8));
+            tri.lineTo(c + QPointF(7, 0));
+            tri.lineTo(c + QPointF(-3, 8));
+            tri.closeSubpath();
+            p.fillPath(tri, Qt::black);
+            p.fillRect(QRectF(c.x() + 9, c.y() - 7, 2.5, 14), Qt::black);
+            p.fillRect(QRectF(c.x() + 13.5, c.y() - 7, 2.5, 14), Qt::black);
+        } else {
+            p.drawText(r, Qt::AlignCenter, QLatin1String(names[b]));
+        }
+    }
+}
+
+int SimView::buttonAt(QPointF pos) const
+{
+    for (int b = 0; b < 3; ++b) {
+        const QRectF r = buttonRect(b);
+        const QPointF d = pos - r.center();
+        if (d.x() * d.x() + d.y() * d.y() <= (r.width() / 2) * (r.width() / 2))
+            return b;
+    }
+    return -1;
+}
+
+void SimView::wheelEvent(QWheelEvent *event)
+{
+    const QPointF at = event->position();
+    const auto before = screenToWorld(at);
+    setScale(m_scale * std::pow(1.15, event->angleDelta().y() / 120.0));
+    if (!m_follow) {
+        // Keep the point under the cursor fixed.
+        const auto after = screenToWorld(at);
+        m_center.x += before.x - after.x;
+        m_center.y += before.y - after.y;
+    }
+    event->accept();
+}
+
+void SimView::mousePressEvent(QMouseEvent *event)
+{
+    setFocus();
+    const int b = event->button() == Qt::LeftButton ? buttonAt(event->position()) : -1;
+    if (b >= 0) {
+        m_pressedButton = b;
+        setButtonDown(b, true);
+        emit buttonChanged(b, true);
+        return;
+    }
+    if (m_tool && m_tool->mousePress(*this, event))
+        return;
+    m_panning = true;
+    m_lastMouse = event->position();
+    setCursor(Qt::ClosedHandCursor);
+}
+
+void SimView::mouseMoveEvent(QMouseEvent *event)
+{
+    if (m_panning) {
+        const QPointF d = event->position() - m_lastMouse;
+        m_lastMouse = event->position();
+        m_center.x -= d.x() / m_scale;
+        m_center.y += d.y() / m_scale;
+        setFollow(false);
+        update();
+        return;
+    }
+    if (m_tool && m_tool->mouseMove(*this, event))
+        update();
+}
+
+void SimView::mouseReleaseEvent(QMouseEvent *event)
+{
+    if (m_pressedButton >= 0) {
+        const int b = m_pressedButton;
+        m_pressedButton = -1;
+        setButtonDown(b, false);
+        emit buttonChanged(b, false);
+        return;
+    }
+    if (m_panning) {
+        m_panning = false;
+        unsetCursor();
+        return;
+    }
+    if (m_tool && m_tool->mouseRelease(*this, event))
+        update();
+}
+
+void SimView::mouseDoubleClickEvent(QMouseEvent *event)
+{
+    if (m_tool && m_tool->mouseDoubleClick(*this, event))
+        update();
+}
+
+void SimView::keyPressEvent(QKeyEvent *event)
+{
+    if (m_tool && m_tool->keyPress(event->key())) {
+        update();
+        return;
+    }
+    QWidget::keyPressEvent(event);
+}
+
+} // namespace ks::app

@@ -1,0 +1,67 @@
+// code_editor.h - the C code editor: QScintilla with the C lexer, compiler markers, course API completion.
+#pragma once
+
+#include <QList>
+#include <QSet>
+#include <QString>
+
+#include <Qsci/qsciscintilla.h>
+
+class QsciAPIs;
+class QsciLexerCPP;
+
+namespace ks::editor {
+
+/** A compiler message attached to a line of the edited file. Lines and columns are 1-based. */
+struct CodeMarker {
+    int line = 0;
+    int column = 0;          ///< 0 = whole line
+    bool error = true;       ///< false = warning
+    QString message;
+};
+
+/**
+ * The controller editor. Line numbers, folding, C syntax colours, a marker margin with errors
+ * and warnings (message on hover, wavy underline at the column), a breakpoint margin (F9,
+ * reserved for the debugger) and autocompletion of the course API (sensor fields etc.).
+ */
+class CodeEditor : public QsciScintilla {
+    Q_OBJECT
+public:
+    explicit CodeEditor(QWidget *parent = nullptr);
+    ~CodeEditor() override;
+
+    /** Replaces all compiler markers (an empty list clears them). */
+    void setMarkers(const QList<CodeMarker> &markers);
+    QList<CodeMarker> markers() const { return m_markers; }
+    /** Messages of the markers on a 1-based line, joined by newlines; empty if none. */
+    QString markerMessage(int line) const;
+
+    /** Moves the cursor to a 1-based line and column, centres it and focuses the editor. */
+    void goToLine(int line, int column = 1);
+    /** 1-based line of the cursor. */
+    int currentLine() const;
+
+    /** Breakpoint lines (1-based) toggled with F9 or a margin click; the debugger reads them. */
+    QSet<int> breakpoints() const { return m_breakpoints; }
+    void toggleBreakpoint(int line);
+
+signals:
+    void breakpointToggled(int line, bool enabled);
+
+private:
+    void onDwellStart(int position, int x, int y);
+    void onMarginClicked(int margin, int line, Qt::KeyboardModifiers modifiers);
+
+    QsciLexerCPP *m_lexer = nullptr;
+    QsciAPIs *m_apis = nullptr;
+    QList<CodeMarker> m_markers;
+    QSet<int> m_breakpoints;
+    int m_errorMarker = -1;
+    int m_warningMarker = -1;
+    int m_breakpointMarker = -1;
+    int m_errorIndicator = -1;
+    int m_warningIndicator = -1;
+};
+
+} // namespace ks::editor
