@@ -6,7 +6,6 @@
 #include <QFontDatabase>
 #include <QToolTip>
 
-#include <Qsci/qsciapis.h>
 #include <Qsci/qscilexercpp.h>
 
 namespace ks::editor {
@@ -26,10 +25,7 @@ CodeEditor::CodeEditor(QWidget *parent) : QsciScintilla(parent)
     setLexer(m_lexer);
     setUtf8(true);
 
-    m_apis = new QsciAPIs(m_lexer);
-    for (const QString &entry : courseApiEntries())
-        m_apis->add(entry);
-    m_apis->prepare();
+    m_apis = new CourseApis(m_lexer);
     setAutoCompletionSource(QsciScintilla::AcsAll);
     setAutoCompletionThreshold(2);
     setAutoCompletionCaseSensitivity(true);

@@ -7,7 +7,7 @@
 
 #include <Qsci/qsciscintilla.h>
 
-class QsciAPIs;
+class QsciAbstractAPIs;
 class QsciLexerCPP;
 
 namespace ks::editor {
@@ -54,7 +54,7 @@ private:
     void onMarginClicked(int margin, int line, Qt::KeyboardModifiers modifiers);
 
     QsciLexerCPP *m_lexer = nullptr;
-    QsciAPIs *m_apis = nullptr;
+    QsciAbstractAPIs *m_apis = nullptr;
     QList<CodeMarker> m_markers;
     QSet<int> m_breakpoints;
     int m_errorMarker = -1;

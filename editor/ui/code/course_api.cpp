@@ -1,6 +1,8 @@
 // course_api.cpp - completion entries taken from the course headers' declarations (KobukiSensorType.h).
 #include "code/course_api.h"
 
+#include <Qsci/qscilexer.h>
+
 namespace ks::editor {
 
 QStringList courseApiEntries()
@@ -37,6 +39,34 @@ QStringList courseApiEntries()
                           "ADAPTER_CHARGING"})
         out << QLatin1String(e);
     return out;
+}
+
+CourseApis::CourseApis(QsciLexer *lexer) : QsciAbstractAPIs(lexer)
+{
+    for (const QString &entry : courseApiEntries())
+        m_paths << entry.split(QLatin1Char('.'));
+}
+
+void CourseApis::updateAutoCompletionList(const QStringList &context, QStringList &list)
+{
+    if (context.isEmpty())
+        return;
+    const qsizetype depth = context.size() - 1;
+    const QString &partial = context.last();
+    for (const QStringList &path : m_paths) {
+        if (path.size() <= depth || !path[depth].startsWith(partial))
+            continue;
+        bool prefixMatches = true;
+        for (qsizetype i = 0; i < depth && prefixMatches; ++i)
+            prefixMatches = path[i] == context[i];
+        if (prefixMatches && !list.contains(path[depth]))
+            list << path[depth];
+    }
+}
+
+QStringList CourseApis::callTips(const QStringList &, int, QsciScintilla::CallTipsStyle, QList<int> &)
+{
+    return {};
 }
 
 } // namespace ks::editor

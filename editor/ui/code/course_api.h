@@ -3,6 +3,8 @@
 
 #include <QStringList>
 
+#include <Qsci/qsciabstractapis.h>
+
 namespace ks::editor {
 
 /**
@@ -11,5 +13,23 @@ namespace ks::editor {
  * course's enum values. Order is stable (declaration order of the course header).
  */
 QStringList courseApiEntries();
+
+/**
+ * Completion source for the C lexer built from courseApiEntries(): after "sensors." it offers
+ * the struct's fields, after "sensors.bumps_wheelDrops." the bumper bits, and so on. Synchronous
+ * (no preparation thread), so editors can be created and destroyed at any time.
+ */
+class CourseApis : public QsciAbstractAPIs {
+    Q_OBJECT
+public:
+    explicit CourseApis(QsciLexer *lexer);
+    /** `context`: the dotted words before the cursor, the last one partial ("sensors", "bu"). */
+    void updateAutoCompletionList(const QStringList &context, QStringList &list) override;
+    QStringList callTips(const QStringList &context, int commas, QsciScintilla::CallTipsStyle style,
+                         QList<int> &shifts) override;
+
+private:
+    QList<QStringList> m_paths;   ///< each entry split at '.'
+};
 
 } // namespace ks::editor

@@ -1,0 +1,15 @@
+# tests/app: the IDE's main flows under QT_QPA_PLATFORM=offscreen, and a screenshot check under Xvfb.
+if(NOT KS_BUILD_GUI)
+  return()
+endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+ks_add_gtest(test_app_gui
+  SOURCES gui_test_support.cpp test_workspace.cpp test_editor.cpp test_world_edit.cpp test_run_flow.cpp
+  LIBS ks::app_gui Qt6::Test)
+
+# The real window on a private X server: not blank, and the robot drawn where the simulation says.
+add_test(NAME app_gui_screenshot_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:kobuki-studio>
+                 ${PROJECT_BINARY_DIR}/app_gui_screenshot.png)
+set_tests_properties(app_gui_screenshot_xvfb PROPERTIES TIMEOUT 90
+                     ENVIRONMENT "KS_RESOURCES_DIR=${PROJECT_SOURCE_DIR}/resources")
