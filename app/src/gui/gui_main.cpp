@@ -81,6 +81,7 @@ int runGui(int argc, char **argv)
                                   QApplication::translate("main", "Click the virtual B0 S seconds after the run starts."), "S");
     const QCommandLineOption speed(QStringLiteral("speed"), QApplication::translate("main", "Speed factor (0 = max)."), "F");
     const QCommandLineOption follow(QStringLiteral("follow"), QApplication::translate("main", "Follow the robot."));
+    const QCommandLineOption zoom(QStringLiteral("zoom"), QApplication::translate("main", "View scale in pixels per metre."), "PX");
     const QCommandLineOption probe(QStringLiteral("probe"),
                                    QApplication::translate("main", "Write the robot's drawn position (JSON) to FILE at --probe-at."), "FILE");
     const QCommandLineOption probeAt(QStringLiteral("probe-at"), QApplication::translate("main", "Seconds after the run starts."), "S", "4");
@@ -91,7 +92,7 @@ int runGui(int argc, char **argv)
                                  QApplication::translate("main", "Print frames per second and CPU use over S seconds of running."), "S");
     const QCommandLineOption fresh(QStringLiteral("no-session"),
                                    QApplication::translate("main", "Do not restore or store the window layout and last workspace."));
-    for (const auto &o : {open, newWs, world, run, play, speed, follow, probe, probeAt, quitAfter, firstFrame,
+    for (const auto &o : {open, newWs, world, run, play, speed, follow, zoom, probe, probeAt, quitAfter, firstFrame,
                           fps, fresh})
         parser.addOption(o);
     parser.process(app);
@@ -120,6 +121,10 @@ int runGui(int argc, char **argv)
     window.show();
     if (parser.isSet(follow))
         window.simView()->setFollow(true);
+    if (parser.isSet(zoom))
+        QTimer::singleShot(0, &window, [&window, &parser, &zoom] {
+            window.simView()->setScale(parser.value(zoom).toDouble());
+        });
 
     if (parser.isSet(firstFrame)) {
         QTimer::singleShot(0, &window, [&] {

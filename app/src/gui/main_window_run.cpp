@@ -41,6 +41,7 @@ void MainWindow::connectRun()
         m_plots->rowsChanged();
     });
     connect(m_run, &RunController::phaseChanged, this, &MainWindow::updateRunActions);
+    connect(m_run, &RunController::frame, m_simView, &SimView::setInterpolation);
     connect(m_run, &RunController::consoleLine, this,
             [this](double t, const QString &text) { m_console->appendLine(text, ConsolePanel::Kind::Output, t); });
     connect(m_run, &RunController::runEvent, this, [this](const QString &text, bool error) {

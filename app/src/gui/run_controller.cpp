@@ -216,6 +216,8 @@ void RunController::onFrame()
     for (const auto &line : m_runner->takeConsole())
         emit consoleLine(line.t_s, QString::fromStdString(line.text));
     checkEnded();
+    if (m_phase == Phase::Running)
+        emit frame(m_speed > 0 ? std::clamp(m_tickDebt, 0.0, 1.0) : 1.0);
     if (m_phase == Phase::Running && now - m_rtfWallStart_s >= 1.0 && !m_rows.empty()) {
         m_rtf = (m_rows.back().t_s - m_rtfSimStart_s) / (now - m_rtfWallStart_s);
         m_rtfWallStart_s = now;

@@ -64,6 +64,11 @@ signals:
     void buildFinished(bool ok);
     /** New rows were appended to rows(). */
     void rowsAppended();
+    /**
+     * Every frame while running: `alpha` (0..1) is how far wall time has advanced towards the
+     * next tick, for smooth drawing between ticks.
+     */
+    void frame(double alpha);
     /** rows() was cleared (new run or reset). */
     void rowsCleared();
     /** A line the controller printed. */

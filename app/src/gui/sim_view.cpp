@@ -8,6 +8,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QResizeEvent>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -32,8 +33,7 @@ public:
         m_p.setBrush(fill.a ? QBrush(toQColor(fill)) : Qt::NoBrush);
         m_p.setPen(outline.a ? QPen(toQColor(outline), 1.0) : Qt::NoPen);
         m_p.drawPolygon(poly);
-        if (role == ks::sim::DrawRole::Robot)
-            robotFill = toQColor(fill);
+        (void)role;
     }
     void circle(ks::sim::Vec2 center, double radius_m, ks::sim::Color fill, ks::sim::Color outline,
                 ks::sim::DrawRole role) override
@@ -99,10 +99,29 @@ void SimView::setWorld(const ks::sim::WorldDef *world)
 
 void SimView::setRow(const ks::sim::TraceRow &row)
 {
+    m_prevRow = row.tick == m_row.tick + 1 ? m_row : row;
     m_row = row;
+    m_alpha = 1.0;
     if (m_follow)
         m_center = {row.pose.x_m, row.pose.y_m};
     update();
+}
+
+void SimView::setInterpolation(double alpha)
+{
+    m_alpha = std::clamp(alpha, 0.0, 1.0);
+    if (m_follow) {
+        m_center = {m_prevRow.pose.x_m + m_alpha * (m_row.pose.x_m - m_prevRow.pose.x_m),
+                    m_prevRow.pose.y_m + m_alpha * (m_row.pose.y_m - m_prevRow.pose.y_m)};
+    }
+    update();
+}
+
+void SimView::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    if (m_fitPending)
+        fitWorld();
 }
 
 void SimView::showStartPose()
@@ -157,6 +176,7 @@ void SimView::fitWorld()
 {
     if (!m_world)
         return;
+    m_fitPending = !isVisible() || width() < 50;
     double minX = m_world->start.x_m - 1, maxX = m_world->start.x_m + 1;
     double minY = m_world->start.y_m - 1, maxY = m_world->start.y_m + 1;
     auto grow = [&](ks::sim::Vec2 p) {
@@ -226,8 +246,18 @@ void SimView::paintEvent(QPaintEvent *)
     drawGrid(p);
     if (m_trailVisible)
         drawTrail(p);
-    if (m_world)
-        ks::sim::drawRobot(m_world->robot, m_row, sink);
+    if (m_world) {
+        // Between ticks the robot is drawn on the way from the previous pose (display only).
+        ks::sim::TraceRow shown = m_row;
+        if (m_alpha < 1.0) {
+            const auto &a = m_prevRow.pose, &b = m_row.pose;
+            double dyaw = std::remainder(b.yaw_rad - a.yaw_rad, 2 * M_PI);
+            shown.pose = {a.x_m + m_alpha * (b.x_m - a.x_m), a.y_m + m_alpha * (b.y_m - a.y_m),
+                          a.yaw_rad + m_alpha * dyaw};
+        }
+        ks::sim::drawRobot(m_world->robot, shown, sink);
+        drawGroundArrow(p, shown);
+    }
     m_robotFill = sink.robotFill;
     if (m_tool)
         m_tool->paintOverlay(p, *this);
@@ -260,6 +290,30 @@ void SimView::drawTrail(QPainter &p)
     p.setPen(QPen(QColor(30, 110, 230, 200), 2));
     p.setBrush(Qt::NoBrush);
     p.drawPolyline(line);
+}
+
+void SimView::drawGroundArrow(QPainter &p, const ks::sim::TraceRow &row)
+{
+    // Uphill direction under the robot from its true pitch/roll: body (sin pitch, -sin roll).
+    const double bx = std::sin(row.pitch_rad), by = -std::sin(row.roll_rad);
+    const double slope = std::hypot(bx, by);
+    if (slope < std::sin(0.5 * M_PI / 180))
+        return;
+    const double c = std::cos(row.pose.yaw_rad), s = std::sin(row.pose.yaw_rad);
+    const double ux = (c * bx - s * by) / slope, uy = (s * bx + c * by) / slope;
+    const double len_m = 0.25 + 3.0 * slope;   // longer on steeper ground
+    const QPointF from = worldToScreen({row.pose.x_m, row.pose.y_m});
+    const QPointF to = worldToScreen({row.pose.x_m + ux * len_m, row.pose.y_m + uy * len_m});
+    const QPointF d = to - from;
+    const double n = std::max(1.0, std::hypot(d.x(), d.y()));
+    const QPointF u = d / n, perp(-u.y(), u.x());
+    p.setPen(QPen(QColor(230, 120, 0), 2.5));
+    p.drawLine(from, to);
+    QPolygonF head;
+    head << to << to - 10 * u + 5 * perp << to - 10 * u - 5 * perp;
+    p.setBrush(QColor(230, 120, 0));
+    p.drawPolygon(head);
+    p.drawText(to + QPointF(6, 0), tr("uphill %1°").arg(std::asin(std::min(1.0, slope)) * 180 / M_PI, 0, 'f', 1));
 }
 
 void SimView::drawScaleBar(QPainter &p)

@@ -30,6 +30,11 @@ public:
     void setWorld(const ks::sim::WorldDef *world);
     /** The robot's current row (pose, sensors, accelerometer). */
     void setRow(const ks::sim::TraceRow &row);
+    /**
+     * Smooth motion between control ticks (12.5 Hz at 1x): draws the robot at the pose a fraction
+     * `alpha` (0..1) of the way from the previous row's pose to the current row's.
+     */
+    void setInterpolation(double alpha);
     const ks::sim::TraceRow &row() const { return m_row; }
     /** Shows the robot at the world's start pose (before a run, after a reset). */
     void showStartPose();
@@ -75,16 +80,21 @@ protected:
     void mouseReleaseEvent(QMouseEvent *event) override;
     void mouseDoubleClickEvent(QMouseEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
     void drawGrid(QPainter &p);
     void drawTrail(QPainter &p);
     void drawButtons(QPainter &p);
     void drawScaleBar(QPainter &p);
+    void drawGroundArrow(QPainter &p, const ks::sim::TraceRow &row);
     int buttonAt(QPointF pos) const;
 
     const ks::sim::WorldDef *m_world = nullptr;
     ks::sim::TraceRow m_row;
+    ks::sim::TraceRow m_prevRow;
+    double m_alpha = 1.0;
+    bool m_fitPending = false;      ///< fit once the widget has its real size
     std::vector<QPointF> m_trail;   ///< world coordinates, m
     bool m_trailVisible = true;
     bool m_follow = false;
