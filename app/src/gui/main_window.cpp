@@ -141,7 +141,7 @@ void MainWindow::createDocks()
     connect(m_worldDoc, &WorldDocument::changed, this, [this] {
         if (m_run->phase() == RunController::Phase::Idle || m_run->rows().empty())
             m_simView->showStartPose();
-        m_simView->update();
+        m_simView->invalidateWorld();
     });
 
     QDockWidget *sim = dock(tr("Simulation"), "simulationDock", simBox, Qt::RightDockWidgetArea);

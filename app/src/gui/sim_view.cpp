@@ -21,7 +21,12 @@ QColor toQColor(ks::sim::Color c) { return QColor(c.r, c.g, c.b, c.a); }
 /** DebugDraw onto a QPainter; world metres (y up) to widget pixels (y down). */
 class PainterDraw final : public ks::sim::DebugDraw {
 public:
-    PainterDraw(QPainter &painter, const SimView &view) : m_p(painter), m_view(view) {}
+    /** `origin`: the world point at pixel (0, 0); `scale` in px per m. */
+    PainterDraw(QPainter &painter, ks::sim::Vec2 origin, double scale)
+        : m_p(painter), m_origin(origin), m_scale(scale)
+    {
+    }
+    QPointF map(ks::sim::Vec2 p) const { return {(p.x - m_origin.x) * m_scale, (m_origin.y - p.y) * m_scale}; }
 
     void polygon(const ks::sim::Polygon &points, ks::sim::Color fill, ks::sim::Color outline,
                  ks::sim::DrawRole role) override
@@ -29,7 +34,7 @@ public:
         QPolygonF poly;
         poly.reserve(static_cast<int>(points.size()));
         for (const auto &pt : points)
-            poly << m_view.worldToScreen(pt);
+            poly << map(pt);
         m_p.setBrush(fill.a ? QBrush(toQColor(fill)) : Qt::NoBrush);
         m_p.setPen(outline.a ? QPen(toQColor(outline), 1.0) : Qt::NoPen);
         m_p.drawPolygon(poly);
@@ -38,39 +43,40 @@ public:
     void circle(ks::sim::Vec2 center, double radius_m, ks::sim::Color fill, ks::sim::Color outline,
                 ks::sim::DrawRole role) override
     {
-        const double r = std::max(1.0, radius_m * m_view.scale());
+        const double r = std::max(1.0, radius_m * m_scale);
         m_p.setBrush(fill.a ? QBrush(toQColor(fill)) : Qt::NoBrush);
         m_p.setPen(outline.a ? QPen(toQColor(outline), 1.0) : Qt::NoPen);
-        m_p.drawEllipse(m_view.worldToScreen(center), r, r);
+        m_p.drawEllipse(map(center), r, r);
         if (role == ks::sim::DrawRole::Robot)
             robotFill = toQColor(fill);
     }
     void segment(ks::sim::Vec2 a, ks::sim::Vec2 b, ks::sim::Color color, double width_m,
                  ks::sim::DrawRole) override
     {
-        QPen pen(toQColor(color), std::max(1.0, width_m * m_view.scale()));
+        QPen pen(toQColor(color), std::max(1.0, width_m * m_scale));
         pen.setCapStyle(Qt::RoundCap);
         m_p.setPen(pen);
-        m_p.drawLine(m_view.worldToScreen(a), m_view.worldToScreen(b));
+        m_p.drawLine(map(a), map(b));
     }
     void point(ks::sim::Vec2 p, double size_px, ks::sim::Color color, ks::sim::DrawRole) override
     {
         m_p.setPen(Qt::NoPen);
         m_p.setBrush(toQColor(color));
-        m_p.drawEllipse(m_view.worldToScreen(p), size_px / 2, size_px / 2);
+        m_p.drawEllipse(map(p), size_px / 2, size_px / 2);
     }
     void text(ks::sim::Vec2 p, const std::string &text, ks::sim::Color color,
               ks::sim::DrawRole) override
     {
         m_p.setPen(toQColor(color));
-        m_p.drawText(m_view.worldToScreen(p) + QPointF(4, -4), QString::fromStdString(text));
+        m_p.drawText(map(p) + QPointF(4, -4), QString::fromStdString(text));
     }
 
     QColor robotFill;
 
 private:
     QPainter &m_p;
-    const SimView &m_view;
+    ks::sim::Vec2 m_origin;
+    double m_scale;
 };
 
 constexpr double kTrailStep_m = 0.005;
@@ -92,6 +98,7 @@ void SimView::setWorld(const ks::sim::WorldDef *world)
 {
     const bool first = m_world == nullptr;
     m_world = world;
+    m_cache = QPixmap();
     if (first)
         fitWorld();
     update();
@@ -232,18 +239,70 @@ void SimView::setEditTool(WorldEditTool *tool)
     update();
 }
 
+ks::sim::Vec2 SimView::screenOrigin() const { return screenToWorld(QPointF(0, 0)); }
+
+void SimView::invalidateWorld()
+{
+    m_cache = QPixmap();
+    update();
+}
+
+bool SimView::renderWorldCache()
+{
+    // The static world (floors, holes, ramps, obstacles, grid) is drawn once per world edit or
+    // zoom into a pixmap covering its bounding box; frames then only blit it (pan/follow = offset).
+    double minX = m_world->start.x_m - 1, maxX = m_world->start.x_m + 1;
+    double minY = m_world->start.y_m - 1, maxY = m_world->start.y_m + 1;
+    auto grow = [&](ks::sim::Vec2 q) {
+        minX = std::min(minX, q.x - 0.5);
+        maxX = std::max(maxX, q.x + 0.5);
+        minY = std::min(minY, q.y - 0.5);
+        maxY = std::max(maxY, q.y + 0.5);
+    };
+    for (const auto &f : m_world->floors)
+        for (const auto &q : f)
+            grow(q);
+    for (const auto &o : m_world->obstacles)
+        grow(o.center);
+    for (const auto &r : m_world->ramps)
+        for (const auto &q : r.outline)
+            grow(q);
+    for (const auto &h : m_world->holes)
+        for (const auto &q : h.outline)
+            grow(q);
+    const double w = (maxX - minX) * m_scale, h = (maxY - minY) * m_scale;
+    if (m_world->floors.empty() || w > 4096 || h > 4096)
+        return false;   // infinite floor or zoomed in too far: draw directly
+    m_cache = QPixmap(static_cast<int>(std::ceil(w)), static_cast<int>(std::ceil(h)));
+    m_cache.fill(QColor(58, 58, 64));
+    m_cacheOrigin = {minX, maxY};
+    m_cacheScale = m_scale;
+    QPainter cp(&m_cache);
+    cp.setRenderHint(QPainter::Antialiasing);
+    PainterDraw sink(cp, m_cacheOrigin, m_scale);
+    ks::sim::drawWorld(*m_world, sink);
+    drawGrid(cp, m_cacheOrigin, QSizeF(w, h));
+    return true;
+}
+
 void SimView::paintEvent(QPaintEvent *)
 {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), QColor(58, 58, 64));   // outside every floor: a drop-off
-    PainterDraw sink(p, *this);
+    PainterDraw sink(p, screenOrigin(), m_scale);
     if (m_world) {
-        if (m_world->floors.empty())
-            p.fillRect(rect(), QColor(236, 232, 222));
-        ks::sim::drawWorld(*m_world, sink);
+        if (m_cache.isNull() || m_cacheScale != m_scale)
+            renderWorldCache();
+        if (!m_cache.isNull() && m_cacheScale == m_scale) {
+            p.drawPixmap(worldToScreen(m_cacheOrigin), m_cache);
+        } else {
+            if (m_world->floors.empty())
+                p.fillRect(rect(), QColor(236, 232, 222));
+            ks::sim::drawWorld(*m_world, sink);
+            drawGrid(p, screenOrigin(), QSizeF(size()));
+        }
     }
-    drawGrid(p);
     if (m_trailVisible)
         drawTrail(p);
     if (m_world) {
@@ -266,19 +325,19 @@ void SimView::paintEvent(QPaintEvent *)
     ++m_frames;
 }
 
-void SimView::drawGrid(QPainter &p)
+void SimView::drawGrid(QPainter &p, ks::sim::Vec2 origin, QSizeF sizePx)
 {
     // 1 m lines (0.1 m when zoomed in far enough), faint so the world stays readable.
     const double step = m_scale > 600 ? 0.1 : 1.0;
-    const auto tl = screenToWorld(QPointF(0, 0));
-    const auto br = screenToWorld(QPointF(width(), height()));
+    const double x0 = origin.x, x1 = origin.x + sizePx.width() / m_scale;
+    const double y1 = origin.y, y0 = origin.y - sizePx.height() / m_scale;
+    auto map = [&](double x, double y) { return QPointF((x - origin.x) * m_scale, (origin.y - y) * m_scale); };
     p.setPen(QPen(QColor(0, 0, 0, 28), 1));
-    for (double x = std::floor(tl.x / step) * step; x <= br.x; x += step)
-        p.drawLine(worldToScreen({x, tl.y}), worldToScreen({x, br.y}));
-    for (double y = std::floor(br.y / step) * step; y <= tl.y; y += step)
-        p.drawLine(worldToScreen({tl.x, y}), worldToScreen({br.x, y}));
+    for (double x = std::ceil(x0 / step) * step; x <= x1; x += step)
+        p.drawLine(map(x, y0), map(x, y1));
+    for (double y = std::ceil(y0 / step) * step; y <= y1; y += step)
+        p.drawLine(map(x0, y), map(x1, y));
 }
-
 void SimView::drawTrail(QPainter &p)
 {
     if (m_trail.size() < 2)

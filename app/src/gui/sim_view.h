@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <QColor>
+#include <QPixmap>
 #include <QPointF>
 #include <QWidget>
 
@@ -28,6 +29,8 @@ public:
 
     /** The world to draw (not owned; must outlive the view or be reset). Fits it on first set. */
     void setWorld(const ks::sim::WorldDef *world);
+    /** The world changed (an edit): redraw its cached picture. */
+    void invalidateWorld();
     /** The robot's current row (pose, sensors, accelerometer). */
     void setRow(const ks::sim::TraceRow &row);
     /**
@@ -83,7 +86,9 @@ protected:
     void resizeEvent(QResizeEvent *event) override;
 
 private:
-    void drawGrid(QPainter &p);
+    void drawGrid(QPainter &p, ks::sim::Vec2 origin, QSizeF sizePx);
+    bool renderWorldCache();
+    ks::sim::Vec2 screenOrigin() const;
     void drawTrail(QPainter &p);
     void drawButtons(QPainter &p);
     void drawScaleBar(QPainter &p);
@@ -107,6 +112,9 @@ private:
     WorldEditTool *m_tool = nullptr;
     quint64 m_frames = 0;
     QColor m_robotFill;
+    QPixmap m_cache;                ///< the static world at m_cacheScale
+    ks::sim::Vec2 m_cacheOrigin;    ///< world point at the cache's pixel (0, 0)
+    double m_cacheScale = 0.0;
 };
 
 } // namespace ks::app
