@@ -5,6 +5,8 @@
 #include "gui/run_controller.h"
 #include "gui/sim_view.h"
 #include "gui/workspace.h"
+#include "gui/world_document.h"
+#include "gui/world_edit_tool.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -52,7 +54,7 @@ void writeProbe(const MainWindow &window, const QString &path)
                   {"t_s", row.t_s},           {"radius_px", 0.176 * view->scale()},
                   {"rows", static_cast<int>(window.runController()->rows().size())}};
     QFile f(path);
-    if (f.open(QIODevice::WriteOnly))
+    if (!path.isEmpty() && f.open(QIODevice::WriteOnly))
         f.write(QJsonDocument(o).toJson());
 }
 
@@ -85,6 +87,9 @@ int runGui(int argc, char **argv)
     const QCommandLineOption probe(QStringLiteral("probe"),
                                    QApplication::translate("main", "Write the robot's drawn position (JSON) to FILE at --probe-at."), "FILE");
     const QCommandLineOption probeAt(QStringLiteral("probe-at"), QApplication::translate("main", "Seconds after the run starts."), "S", "4");
+    const QCommandLineOption shot(QStringLiteral("screenshot"),
+                                  QApplication::translate("main", "Save a picture of the window to FILE at --probe-at (or when the build fails)."), "FILE");
+    const QCommandLineOption editWorld(QStringLiteral("edit-world"), QApplication::translate("main", "Start in world-editing mode."));
     const QCommandLineOption quitAfter(QStringLiteral("quit-after"), QApplication::translate("main", "Quit S seconds after start."), "S");
     const QCommandLineOption firstFrame(QStringLiteral("quit-after-first-frame"),
                                         QApplication::translate("main", "Print the start-up time and quit once the window has painted."));
@@ -92,7 +97,7 @@ int runGui(int argc, char **argv)
                                  QApplication::translate("main", "Print frames per second and CPU use over S seconds of running."), "S");
     const QCommandLineOption fresh(QStringLiteral("no-session"),
                                    QApplication::translate("main", "Do not restore or store the window layout and last workspace."));
-    for (const auto &o : {open, newWs, world, run, play, speed, follow, zoom, probe, probeAt, quitAfter, firstFrame,
+    for (const auto &o : {open, newWs, world, run, play, speed, follow, zoom, probe, probeAt, shot, editWorld, quitAfter, firstFrame,
                           fps, fresh})
         parser.addOption(o);
     parser.process(app);
@@ -135,7 +140,23 @@ int runGui(int argc, char **argv)
             app.quit();
         });
     }
+    if (parser.isSet(editWorld)) {
+        window.setWorldEditMode(true);
+        if (!window.worldDocument()->world().obstacles.empty())
+            window.worldEditTool()->select(WorldEditTool::Kind::Obstacle, 0);
+    }
+    const QString shotPath = parser.value(shot);
+    auto grabWindow = [&window, shotPath] {
+        if (!shotPath.isEmpty())
+            window.grab().save(shotPath);
+    };
+    if (!shotPath.isEmpty() && !parser.isSet(run))
+        QTimer::singleShot(static_cast<int>(parser.value(probeAt).toDouble() * 1000), &window, grabWindow);
     RunController *runner = window.runController();
+    QObject::connect(runner, &RunController::buildFinished, &window, [&window, grabWindow](bool ok) {
+        if (!ok)
+            QTimer::singleShot(500, &window, grabWindow);
+    });
     if (parser.isSet(run)) {
         QTimer::singleShot(0, &window, [&window] { window.buildAndRun(); });
         // Scripted actions are timed from the moment the run actually starts.
@@ -148,13 +169,16 @@ int runGui(int argc, char **argv)
                 QTimer::singleShot(at, &window, [runner] { runner->setButton(0, true); });
                 QTimer::singleShot(at + 300, &window, [runner] { runner->setButton(0, false); });
             }
-            if (parser.isSet(probe)) {
+            if (parser.isSet(probe) || parser.isSet(shot)) {
                 const QString path = parser.value(probe);
                 // Pause first so the robot stands still for the screenshot taken after the probe.
                 QTimer::singleShot(static_cast<int>(parser.value(probeAt).toDouble() * 1000), &window,
-                                   [&window, runner, path] {
+                                   [&window, runner, path, grabWindow] {
                                        runner->pause();
-                                       QTimer::singleShot(300, &window, [&window, path] { writeProbe(window, path); });
+                                       QTimer::singleShot(300, &window, [&window, path, grabWindow] {
+                                           writeProbe(window, path);
+                                           grabWindow();
+                                       });
                                    });
             }
             if (parser.isSet(fps)) {
