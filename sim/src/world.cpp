@@ -17,6 +17,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kFormatVersion = 1;
+constexpr double kMaxCoordinate_m = 1e4;   // Box2D works in float: keep worlds within +-10 km
+constexpr double kMaxSize_m = 1e3;
 
 double degToRad(double d) { return d * kPi / 180.0; }
 double radToDeg(double r) { return r * 180.0 / kPi; }
@@ -89,6 +91,10 @@ public:
             return false;
         }
         out = {v.items[0].number, v.items[1].number};
+        if (std::fabs(out.x) > kMaxCoordinate_m || std::fabs(out.y) > kMaxCoordinate_m) {
+            m_ctx.error(v, path, path + " is too far out (coordinates must be within +-10000 m)");
+            return false;
+        }
         return true;
     }
 
@@ -100,7 +106,25 @@ public:
             return false;
         }
         out = {v.items[0].number, v.items[1].number};
+        if (out.x > kMaxSize_m || out.y > kMaxSize_m) {
+            m_ctx.error(v, path, path + " is too large (at most 1000 m)");
+            return false;
+        }
         return true;
+    }
+
+    /** A number in (0, max]. */
+    void bounded(ObjectReader &r, const char *key, double &out, double max, const char *unit)
+    {
+        double v = out;
+        if (!r.positive(key, v))
+            return;
+        if (v > max) {
+            m_ctx.error(*r.get(key, false), r.fieldPath(key),
+                        r.fieldPath(key) + " must be at most " + json::formatNumber(max) + " " + unit);
+            return;
+        }
+        out = v;
     }
 
     /** Polygon from "points" (>= 3 points, simple, non-zero area), normalised to counter-clockwise. */
@@ -168,12 +192,13 @@ public:
             return polygon(*points, r.fieldPath("points"), out);
         }
         if (!center || !size) {
-            Value at;
             r.get("points", true);   // reports the missing field at the object
             return false;
         }
         Vec2 c, s;
-        if (!vec2(*center, r.fieldPath("center"), c) | !size2(*size, r.fieldPath("size"), s))
+        const bool centerOk = vec2(*center, r.fieldPath("center"), c);
+        const bool sizeOk = size2(*size, r.fieldPath("size"), s);   // report both problems
+        if (!centerOk || !sizeOk)
             return false;
         out = rectangle(c, s, degToRad(yaw_deg));
         return true;
@@ -239,7 +264,7 @@ public:
             notFor(radius, "radius");
             notFor(points, "points");
         } else if (o.kind == ShapeKind::Circle) {
-            r.positive("radius", o.radius_m);
+            bounded(r, "radius", o.radius_m, kMaxSize_m, "m");
             notFor(size, "size");
             notFor(points, "points");
         } else {
@@ -257,8 +282,8 @@ public:
                 m_ctx.error(*mass, r.fieldPath("mass"), "\"mass\" applies only to a movable obstacle",
                             "add \"movable\": true or remove \"mass\"");
         }
-        r.positive("mass", o.mass_kg);
-        r.positive("height", o.height_m);
+        bounded(r, "mass", o.mass_kg, 1e4, "kg");
+        bounded(r, "height", o.height_m, kMaxSize_m, "m");
         r.finish();
         w.obstacles.push_back(std::move(o));
     }
@@ -290,7 +315,10 @@ public:
         double uphill_deg = 0.0;
         if (r.number("uphill_deg", uphill_deg))
             d.direction_rad = degToRad(uphill_deg);
-        r.nonNegative("base_height", d.baseHeight_m);
+        if (r.nonNegative("base_height", d.baseHeight_m) && d.baseHeight_m > kMaxSize_m) {
+            m_ctx.error(*r.get("base_height", false), r.fieldPath("base_height"),
+                        r.fieldPath("base_height") + " must be at most 1000 m");
+        }
         r.finish();
         w.ramps.push_back(std::move(d));
     }
@@ -306,6 +334,8 @@ public:
         p.button = button;
         r.nonNegative("at", p.at_s, true);
         r.positive("hold", p.hold_s);
+        if (p.at_s > 1e6)
+            m_ctx.error(*r.get("at", false), r.fieldPath("at"), r.fieldPath("at") + " must be at most 1e6 s");
         r.finish();
         w.presses.push_back(p);
     }
@@ -322,6 +352,10 @@ public:
             const Value *at = r.get(p.name, false);
             if (p.mustBePositive && !(value > 0)) {
                 m_ctx.error(*at, r.fieldPath(p.name), r.fieldPath(p.name) + " must be greater than 0");
+                continue;
+            }
+            if (std::fabs(value) > 1e6) {
+                m_ctx.error(*at, r.fieldPath(p.name), r.fieldPath(p.name) + " is out of range (|value| <= 1e6)");
                 continue;
             }
             if (mustBeNonNegative(p.name) && value < 0) {
@@ -361,9 +395,13 @@ public:
         r.string("title", w.title);
         r.string("description", w.description);
         if (const Value *s = r.get("start", true)) {
+            m_start = s;
             ObjectReader sr(*s, "start", m_ctx);
-            sr.number("x", w.start.x_m, true);
-            sr.number("y", w.start.y_m, true);
+            for (auto [key, field] : {std::pair{"x", &w.start.x_m}, std::pair{"y", &w.start.y_m}}) {
+                if (sr.number(key, *field, true) && std::fabs(*field) > kMaxCoordinate_m)
+                    m_ctx.error(*sr.get(key, false), sr.fieldPath(key),
+                                sr.fieldPath(key) + " must be within +-10000 m");
+            }
             double yaw_deg = 0.0;
             if (sr.number("yaw_deg", yaw_deg))
                 w.start.yaw_rad = degToRad(yaw_deg);
@@ -397,8 +435,54 @@ public:
         r.finish();
     }
 
+    /** Warnings about a world that loads but will not behave as its author expects. */
+    void check(const WorldDef &w)
+    {
+        if (!m_start)
+            return;
+        const Vec2 s{w.start.x_m, w.start.y_m};
+        const double r = w.robot.bodyRadius_m;
+        auto warn = [&](const std::string &message, const std::string &hint) {
+            m_ctx.diagnostics->push_back(
+                {Severity::Warning, m_ctx.file, m_start->line, m_start->column, "start", message, hint});
+        };
+        bool onFloor = w.floors.empty();
+        for (const Polygon &f : w.floors)
+            onFloor = onFloor || geom::contains(f, s);
+        for (const RampDef &rd : w.ramps)
+            onFloor = onFloor || geom::contains(rd.outline, s);
+        for (const HoleDef &h : w.holes)
+            onFloor = onFloor && !geom::contains(h.outline, s);
+        if (!onFloor)
+            warn("the robot starts off the floor (it falls at once)", "move start onto a floor region");
+        for (size_t i = 0; i < w.obstacles.size(); ++i) {
+            const ObstacleDef &o = w.obstacles[i];
+            // Distance from the start to the obstacle, in the obstacle's frame (boxes exactly,
+            // polygons by their bounding box).
+            const double c = std::cos(-o.yaw_rad), sn = std::sin(-o.yaw_rad);
+            const double lx = c * (s.x - o.center.x) - sn * (s.y - o.center.y);
+            const double ly = sn * (s.x - o.center.x) + c * (s.y - o.center.y);
+            double d = 0.0;
+            if (o.kind == ShapeKind::Circle) {
+                d = std::hypot(lx, ly) - o.radius_m;
+            } else {
+                geom::Box b = o.kind == ShapeKind::Box
+                                  ? geom::Box{-o.size.x / 2, -o.size.y / 2, o.size.x / 2, o.size.y / 2}
+                                  : geom::bounds(o.points);
+                const double dx = std::max({b.minX - lx, 0.0, lx - b.maxX});
+                const double dy = std::max({b.minY - ly, 0.0, ly - b.maxY});
+                d = std::hypot(dx, dy);
+            }
+            if (d < r)
+                warn("the robot starts overlapping obstacles[" + std::to_string(i) + "]" +
+                         (o.name.empty() ? std::string() : " (\"" + o.name + "\")"),
+                     "move start at least " + json::formatNumber(r) + " m away from it");
+        }
+    }
+
 private:
     ReadContext &m_ctx;
+    const Value *m_start = nullptr;
 };
 
 // ---- writing ----
@@ -468,9 +552,11 @@ std::optional<WorldDef> parseWorld(const std::string &jsonText, const std::strin
     }
     ReadContext ctx{fileName, &diagnostics, 0};
     WorldDef w;
-    WorldReader(ctx).read(*root, w);
+    WorldReader reader(ctx);
+    reader.read(*root, w);
     if (ctx.errors > 0)
         return std::nullopt;
+    reader.check(w);
     if (w.name.empty() && !fileName.empty())
         w.name = fs::path(fileName).stem().string();
     if (w.title.empty())
@@ -605,12 +691,13 @@ std::optional<WorldDef> resolveWorld(const std::string &nameOrPath, Diagnostics 
                                fs::path(nameOrPath).extension() == ".json";
     if (looksLikePath || fs::is_regular_file(nameOrPath, ec))
         return loadWorld(nameOrPath, diagnostics);
+    const fs::path bundled = fs::path(resourcesDir()) / "worlds" / (nameOrPath + ".json");
+    if (!nameOrPath.empty() && fs::is_regular_file(bundled, ec))
+        return loadWorld(bundled.string(), diagnostics);
     std::vector<std::string> names;
-    for (const WorldEntry &e : bundledWorlds()) {
-        if (e.name == nameOrPath)
-            return loadWorld(e.path, diagnostics);
-        names.push_back(e.name);
-    }
+    for (const auto &e : fs::directory_iterator(fs::path(resourcesDir()) / "worlds", ec))
+        if (e.path().extension() == ".json")
+            names.push_back(e.path().stem().string());
     std::string near = json::nearest(nameOrPath, names);
     diagnostics.push_back({Severity::Error, "", 0, 0, "",
                            "no bundled world named '" + nameOrPath + "' and no such file",

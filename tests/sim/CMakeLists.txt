@@ -13,6 +13,7 @@ ks_add_gtest(ks_sim_tests
     test_json.cpp
     test_world.cpp
     test_kinematics.cpp
+    test_loop.cpp
     test_sensors.cpp
     test_template.cpp
     test_trace.cpp
@@ -20,3 +21,8 @@ ks_add_gtest(ks_sim_tests
     $<TARGET_OBJECTS:ks_test_template_golden>
   LIBS ks::sim)
 target_include_directories(ks_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+
+# Student code isolation (its own sub-folder, owned by the isolation part).
+add_subdirectory(isolation)
+# The debugger core (its own sub-folder, owned by the debug part).
+add_subdirectory(debug)

@@ -13,7 +13,7 @@
 namespace ks::app {
 namespace {
 constexpr double kMaxFrameGap_s = 0.25;     // after a stall, do not try to catch up more than this
-constexpr uint64_t kMaxSpeedAhead = 4000;   // ticks kept in flight at "max" speed
+constexpr uint64_t kMaxSpeedAhead = 600;    // ticks in flight at "max" (a button waits for them)
 constexpr double kRunLength_s = 24 * 3600;  // interactive runs end when the user stops them
 } // namespace
 
@@ -240,13 +240,7 @@ void RunController::checkEnded()
     if (!m_runner || !m_runner->ended() || m_phase == Phase::Ended)
         return;
     const auto &outcome = m_runner->outcome();
-    // Rows the worker produced but we have not received yet (the last ones before the end).
-    std::vector<ks::sim::TraceRow> tail;
-    for (const auto &row : outcome.rows) {
-        if (m_rows.empty() || row.tick > m_rows.back().tick)
-            tail.push_back(row);
-    }
-    collect(std::move(tail));
+    collect(m_runner->poll());   // the last rows before the end
     for (const auto &line : m_runner->takeConsole())
         emit consoleLine(line.t_s, QString::fromStdString(line.text));
     const bool abnormal = outcome.end == ks::sim::RunEnd::AbnormalTermination ||
