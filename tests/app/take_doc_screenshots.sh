@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# take_doc_screenshots.sh - regenerates docs/images/*.png for docs/student-guide.md (real window, Xvfb).
+# usage: take_doc_screenshots.sh KOBUKI_STUDIO_BINARY OUTPUT_DIR
+set -euo pipefail
+bin="$1"; out="$2"; mkdir -p "$out"
+tmp="$(mktemp -d)"; xvfb_pid=""
+cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
+trap cleanup EXIT
+export HOME="$tmp/home" XDG_CONFIG_HOME="$tmp/config" XDG_RUNTIME_DIR="$tmp/run"
+mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+unset QT_QPA_PLATFORM
+Xvfb -displayfd 3 -screen 0 1440x900x24 -nolisten tcp 3>"$tmp/display" 2>/dev/null &
+xvfb_pid=$!
+for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.05; done
+export DISPLAY=":$(head -n1 "$tmp/display")"
+common=(--no-session)
+
+# 1. the template driving its square (x2 for 12 s of wall time)
+"$bin" "${common[@]}" --new-workspace "$tmp/ws1" --world empty --run --press-play-at 0.3 \
+  --speed 2 --zoom 300 --follow --probe-at 11 --screenshot "$out/ide_running.png" --quit-after 22 &
+p1=$!
+# 2. on a ramp: accelerometer, uphill arrow, plots
+"$bin" "${common[@]}" --new-workspace "$tmp/ws2" --world ramp --run --press-play-at 0.3 \
+  --speed 2 --zoom 200 --follow --probe-at 9 --screenshot "$out/plots.png" --quit-after 20 &
+p2=$!
+wait "$p1" "$p2"
+# 3. a compile error
+mkdir -p "$tmp/ws3" && cp "${KS_RESOURCES_DIR:-resources}/controllers/template.c" "$tmp/ws3/kobukiNavigationStatechart.c"
+sed -i '52s/;$//' "$tmp/ws3/kobukiNavigationStatechart.c"
+"$bin" "${common[@]}" --open "$tmp/ws3/kobukiNavigationStatechart.c" --world obstacle-front --run \
+  --screenshot "$out/compile_error.png" --quit-after 10
+# 4. the world editor
+"$bin" "${common[@]}" --new-workspace "$tmp/ws4" --world two-obstacles --edit-world --zoom 140 --probe-at 2 \
+  --screenshot "$out/world_editor.png" --quit-after 4
+ls -l "$out"
