@@ -5,26 +5,15 @@
 set -euo pipefail
 bin="$1"
 out="${2:-}"
-tmp="$(mktemp -d)"
-xvfb_pid=""; app_pid=""
+source "$(dirname "${BASH_SOURCE[0]}")/xvfb_env.sh"
+app_pid=""
 cleanup() {
   [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null && wait "$app_pid" 2>/dev/null || true
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null && wait "$xvfb_pid" 2>/dev/null || true
-  rm -rf "$tmp"
+  xvfb_cleanup
 }
 trap cleanup EXIT
 fail() { echo "screenshot test FAILED: $*" >&2; exit 1; }
-
-export HOME="$tmp/home" XDG_CONFIG_HOME="$tmp/config" XDG_RUNTIME_DIR="$tmp/run"
-mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-unset QT_QPA_PLATFORM
-
-# -displayfd picks a free display number and writes it to fd 3.
-Xvfb -displayfd 3 -screen 0 1440x900x24 -nolisten tcp 3>"$tmp/display" 2>"$tmp/xvfb.log" &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.05; done
-[ -s "$tmp/display" ] || fail "Xvfb did not start: $(cat "$tmp/xvfb.log")"
-export DISPLAY=":$(head -n1 "$tmp/display")"
+xvfb_start || fail "no X server"
 
 "$bin" --no-session --new-workspace "$tmp/ws" --world "${KS_SCREENSHOT_WORLD:-obstacle-front}" --run \
   --press-play-at 0.5 --probe "$tmp/probe.json" --probe-at 4 --quit-after 30 >"$tmp/app.log" 2>&1 &

@@ -3,16 +3,9 @@
 # usage: take_doc_screenshots.sh KOBUKI_STUDIO_BINARY OUTPUT_DIR
 set -euo pipefail
 bin="$1"; out="$2"; mkdir -p "$out"
-tmp="$(mktemp -d)"; xvfb_pid=""
-cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
-trap cleanup EXIT
-export HOME="$tmp/home" XDG_CONFIG_HOME="$tmp/config" XDG_RUNTIME_DIR="$tmp/run"
-mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-unset QT_QPA_PLATFORM
-Xvfb -displayfd 3 -screen 0 1440x900x24 -nolisten tcp 3>"$tmp/display" 2>/dev/null &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.05; done
-export DISPLAY=":$(head -n1 "$tmp/display")"
+source "$(dirname "${BASH_SOURCE[0]}")/xvfb_env.sh"
+trap xvfb_cleanup EXIT
+xvfb_start
 common=(--no-session)
 
 # 1. the template driving its square (x2 for 12 s of wall time)

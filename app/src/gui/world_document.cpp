@@ -60,87 +60,83 @@ void WorldDocument::push(const QString &text, const ks::sim::WorldDef &after, in
     m_undo->push(new WorldEditCommand(this, text, m_world, after, mergeKey));
 }
 
-int WorldDocument::addObstacle(const ks::sim::ObstacleDef &obstacle)
+namespace {
+/** Copy of `world` with element `index` of the list `member` replaced (or erased when !value). */
+template <typename T>
+bool editList(ks::sim::WorldDef &world, std::vector<T> ks::sim::WorldDef::*member, int index,
+              const T *value)
+{
+    auto &list = world.*member;
+    if (index < 0 || index >= static_cast<int>(list.size()))
+        return false;
+    if (value)
+        list[static_cast<size_t>(index)] = *value;
+    else
+        list.erase(list.begin() + index);
+    return true;
+}
+} // namespace
+
+template <typename T>
+void WorldDocument::editAt(std::vector<T> ks::sim::WorldDef::*member, int index, const T *value,
+                           const QString &text, int dragId)
 {
     auto w = m_world;
-    w.obstacles.push_back(obstacle);
-    push(tr("Add obstacle"), w, 0);
+    if (editList(w, member, index, value))
+        push(text, w, dragId);
+}
+
+template <typename T>
+void WorldDocument::append(std::vector<T> ks::sim::WorldDef::*member, const T &value, const QString &text)
+{
+    auto w = m_world;
+    (w.*member).push_back(value);
+    push(text, w, 0);
+}
+
+int WorldDocument::addObstacle(const ks::sim::ObstacleDef &obstacle)
+{
+    append(&ks::sim::WorldDef::obstacles, obstacle, tr("Add obstacle"));
     return static_cast<int>(m_world.obstacles.size()) - 1;
 }
 
 void WorldDocument::setObstacle(int index, const ks::sim::ObstacleDef &obstacle, int dragId)
 {
-    if (index < 0 || index >= static_cast<int>(m_world.obstacles.size()))
-        return;
-    auto w = m_world;
-    w.obstacles[static_cast<size_t>(index)] = obstacle;
-    push(tr("Edit obstacle"), w, dragId);
+    editAt(&ks::sim::WorldDef::obstacles, index, &obstacle, tr("Edit obstacle"), dragId);
 }
 
 void WorldDocument::removeObstacle(int index)
 {
-    if (index < 0 || index >= static_cast<int>(m_world.obstacles.size()))
-        return;
-    auto w = m_world;
-    w.obstacles.erase(w.obstacles.begin() + index);
-    push(tr("Delete obstacle"), w, 0);
+    editAt<ks::sim::ObstacleDef>(&ks::sim::WorldDef::obstacles, index, nullptr, tr("Delete obstacle"), 0);
 }
 
 void WorldDocument::addFloor(const ks::sim::Polygon &outline)
 {
-    auto w = m_world;
-    w.floors.push_back(outline);
-    push(tr("Add floor"), w, 0);
+    append(&ks::sim::WorldDef::floors, outline, tr("Add floor"));
 }
 
-void WorldDocument::addHole(const ks::sim::HoleDef &hole)
-{
-    auto w = m_world;
-    w.holes.push_back(hole);
-    push(tr("Add hole"), w, 0);
-}
+void WorldDocument::addHole(const ks::sim::HoleDef &hole) { append(&ks::sim::WorldDef::holes, hole, tr("Add hole")); }
 
-void WorldDocument::addRamp(const ks::sim::RampDef &ramp)
-{
-    auto w = m_world;
-    w.ramps.push_back(ramp);
-    push(tr("Add ramp"), w, 0);
-}
+void WorldDocument::addRamp(const ks::sim::RampDef &ramp) { append(&ks::sim::WorldDef::ramps, ramp, tr("Add ramp")); }
 
 void WorldDocument::setRamp(int index, const ks::sim::RampDef &ramp, int dragId)
 {
-    if (index < 0 || index >= static_cast<int>(m_world.ramps.size()))
-        return;
-    auto w = m_world;
-    w.ramps[static_cast<size_t>(index)] = ramp;
-    push(tr("Edit ramp"), w, dragId);
+    editAt(&ks::sim::WorldDef::ramps, index, &ramp, tr("Edit ramp"), dragId);
 }
 
 void WorldDocument::setHole(int index, const ks::sim::HoleDef &hole, int dragId)
 {
-    if (index < 0 || index >= static_cast<int>(m_world.holes.size()))
-        return;
-    auto w = m_world;
-    w.holes[static_cast<size_t>(index)] = hole;
-    push(tr("Move hole"), w, dragId);
+    editAt(&ks::sim::WorldDef::holes, index, &hole, tr("Move hole"), dragId);
 }
 
 void WorldDocument::removeHole(int index)
 {
-    if (index < 0 || index >= static_cast<int>(m_world.holes.size()))
-        return;
-    auto w = m_world;
-    w.holes.erase(w.holes.begin() + index);
-    push(tr("Delete hole"), w, 0);
+    editAt<ks::sim::HoleDef>(&ks::sim::WorldDef::holes, index, nullptr, tr("Delete hole"), 0);
 }
 
 void WorldDocument::removeRamp(int index)
 {
-    if (index < 0 || index >= static_cast<int>(m_world.ramps.size()))
-        return;
-    auto w = m_world;
-    w.ramps.erase(w.ramps.begin() + index);
-    push(tr("Delete ramp"), w, 0);
+    editAt<ks::sim::RampDef>(&ks::sim::WorldDef::ramps, index, nullptr, tr("Delete ramp"), 0);
 }
 
 void WorldDocument::setStart(const ks::sim::Pose &start, int dragId)

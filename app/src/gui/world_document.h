@@ -55,6 +55,11 @@ private:
     friend class WorldEditCommand;
     void apply(const ks::sim::WorldDef &world);
     void push(const QString &text, const ks::sim::WorldDef &after, int mergeKey);
+    template <typename T>
+    void editAt(std::vector<T> ks::sim::WorldDef::*member, int index, const T *value, const QString &text,
+                int dragId);
+    template <typename T>
+    void append(std::vector<T> ks::sim::WorldDef::*member, const T &value, const QString &text);
 
     ks::sim::WorldDef m_world;
     QUndoStack *m_undo = nullptr;

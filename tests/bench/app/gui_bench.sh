@@ -3,16 +3,9 @@
 # usage: gui_bench.sh KOBUKI_STUDIO_BINARY [SECONDS]   (runs under a private Xvfb; figures only, no pass/fail)
 set -euo pipefail
 bin="$1"; seconds="${2:-10}"
-tmp="$(mktemp -d)"; xvfb_pid=""
-cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; wait 2>/dev/null || true; rm -rf "$tmp"; }
-trap cleanup EXIT
-export HOME="$tmp/home" XDG_CONFIG_HOME="$tmp/config" XDG_RUNTIME_DIR="$tmp/run"
-mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-unset QT_QPA_PLATFORM
-Xvfb -displayfd 3 -screen 0 1440x900x24 -nolisten tcp 3>"$tmp/display" 2>/dev/null &
-xvfb_pid=$!
-for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.05; done
-export DISPLAY=":$(head -n1 "$tmp/display")"
+source "$(dirname "${BASH_SOURCE[0]}")/../../app/xvfb_env.sh"
+trap xvfb_cleanup EXIT
+xvfb_start
 
 echo "== cold start (process start to first painted window, 3 runs)"
 "$bin" --no-session --new-workspace "$tmp/ws0" --quit-after-first-frame >/dev/null 2>&1 || true  # warm the disk cache once
