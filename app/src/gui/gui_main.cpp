@@ -83,6 +83,7 @@ int runGui(int argc, char **argv)
                                   QApplication::translate("main", "Click the virtual B0 S seconds after the run starts."), "S");
     const QCommandLineOption speed(QStringLiteral("speed"), QApplication::translate("main", "Speed factor (0 = max)."), "F");
     const QCommandLineOption follow(QStringLiteral("follow"), QApplication::translate("main", "Follow the robot."));
+    const QCommandLineOption profile(QStringLiteral("profile"), QApplication::translate("main", "Simulation profile: robot or cybersim."), "NAME");
     const QCommandLineOption zoom(QStringLiteral("zoom"), QApplication::translate("main", "View scale in pixels per metre."), "PX");
     const QCommandLineOption probe(QStringLiteral("probe"),
                                    QApplication::translate("main", "Write the robot's drawn position (JSON) to FILE at --probe-at."), "FILE");
@@ -97,7 +98,7 @@ int runGui(int argc, char **argv)
                                  QApplication::translate("main", "Print frames per second and CPU use over S seconds of running."), "S");
     const QCommandLineOption fresh(QStringLiteral("no-session"),
                                    QApplication::translate("main", "Do not restore or store the window layout and last workspace."));
-    for (const auto &o : {open, newWs, world, run, play, speed, follow, zoom, probe, probeAt, shot, editWorld, quitAfter, firstFrame,
+    for (const auto &o : {open, newWs, world, run, play, speed, follow, zoom, profile, probe, probeAt, shot, editWorld, quitAfter, firstFrame,
                           fps, fresh})
         parser.addOption(o);
     parser.process(app);
@@ -121,6 +122,10 @@ int runGui(int argc, char **argv)
     }
     if (parser.isSet(world))
         window.selectWorld(parser.value(world));
+    if (parser.isSet(profile) && !window.selectProfile(parser.value(profile))) {
+        std::fprintf(stderr, "kobuki-studio: unknown profile '%s' (robot or cybersim)\n", qPrintable(parser.value(profile)));
+        return kExitUsage;
+    }
     if (parser.isSet(speed))
         window.setSpeed(parser.value(speed).toDouble());
     window.show();

@@ -6,7 +6,6 @@
 #include <QMainWindow>
 #include <QStringList>
 
-#include "ks/sim/debug_draw.h"   // before simulation.h, which uses DebugDraw
 #include "ks/sim/simulation.h"
 
 class QAction;
@@ -77,6 +76,8 @@ public:
     void stepTick();
     void resetRun();
     void setSpeed(double factor);  ///< 0 = as fast as possible
+    /** Selects the simulation profile by name ("robot", "cybersim"); false if unknown. */
+    bool selectProfile(const QString &name);
     /** Selects a bundled world by name; false if unknown. */
     bool selectWorld(const QString &name);
     void setWorldEditMode(bool on);

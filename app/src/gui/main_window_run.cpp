@@ -161,6 +161,19 @@ void MainWindow::resetRun()
     }
 }
 
+bool MainWindow::selectProfile(const QString &name)
+{
+    for (int i = 0; i < m_profileBox->count(); ++i) {
+        if (m_profileBox->itemData(i).toInt() == (name == QLatin1String("cybersim") ? KS_PROFILE_CYBERSIM
+                                                                                    : KS_PROFILE_ROBOT) &&
+            (name == QLatin1String("robot") || name == QLatin1String("cybersim"))) {
+            m_profileBox->setCurrentIndex(i);
+            return true;
+        }
+    }
+    return false;
+}
+
 void MainWindow::setSpeed(double factor)
 {
     const int i = m_speedBox->findData(factor);

@@ -9,7 +9,6 @@
 #include <QString>
 #include <QTemporaryDir>
 
-#include "ks/sim/debug_draw.h"   // before simulation.h, which uses DebugDraw
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/world.h"
 
