@@ -18,6 +18,7 @@ public:
     uint32_t tickCount() const override { return m_sim.tickCount(); }
     double nextCallTime_s() const override { return m_sim.time_s(); }
     double period_s() const override { return m_period_s; }
+    void setStateProbe(int32_t (*probe)(void *ctx), void *ctx) override { m_sim.setStateProbe(probe, ctx); }
 
 private:
     Simulation m_sim;

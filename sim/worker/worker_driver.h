@@ -24,6 +24,8 @@ public:
     /** Simulated time of the next controller call, s. */
     virtual double nextCallTime_s() const = 0;
     virtual double period_s() const = 0;
+    /** Reads the controller's state id after each call into TraceRow::state (see StateProbe). */
+    virtual void setStateProbe(int32_t (*probe)(void *ctx), void *ctx) = 0;
 };
 
 /** Builds the run described by spec around `controller`; nullptr with error set on bad input. */

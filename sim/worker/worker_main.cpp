@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <dlfcn.h>
@@ -27,6 +28,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "ks/sim/debug/state_probe.h"
 #include "shm_layout.h"
 #include "worker_driver.h"
 
@@ -440,6 +442,16 @@ int main(int argc, char **argv)
         fail(error);
     g_hdr->period_s = driver->period_s();
     g_time_s = driver->nextCallTime_s();
+
+    // The controller's state (template shape: an enum-typed `state` variable) goes into every row,
+    // so monitors, --break and the GUI can name it. Controllers of another shape just show no state.
+    static std::optional<debug::StateProbe> probe;
+    if (g_hdr->spec.sourcePath[0]) {
+        Diagnostics probeDiagnostics;
+        probe = debug::StateProbe::attach(g_hdr->spec.sourcePath, g_hdr->spec.modulePath, module, &probeDiagnostics);
+        if (probe)
+            driver->setStateProbe(&debug::StateProbe::readThunk, &*probe);
+    }
 
     startWatchdog(g_hdr->spec.watchdog_s);
     if (WorkerMode(g_hdr->spec.mode) == WorkerMode::Interactive)

@@ -81,6 +81,9 @@ bool prepareRegion(iso::SharedRegion &region, const ControllerBuild &build, cons
     }
     std::strcpy(s.modulePath, build.modulePath.c_str());
     std::strcpy(s.worldPath, spec.worldPath.c_str());
+    // The state probe is best effort: a path too long for the spec just means "state unknown".
+    if (build.sourcePath.size() < sizeof s.sourcePath)
+        std::strcpy(s.sourcePath, build.sourcePath.c_str());
     s.mode = uint32_t(mode);
     s.profile = int32_t(spec.config.profile);
     s.seed = spec.config.seed;

@@ -16,7 +16,7 @@
 namespace ks::sim::isolation {
 
 constexpr uint32_t kShmMagic = 0x4b53574bu;  // "KSWK"
-constexpr uint32_t kShmVersion = 1;
+constexpr uint32_t kShmVersion = 2;   // 2: sourcePath for the state probe
 constexpr size_t kMaxPresses = 64;
 constexpr size_t kConsoleLineBytes = 200;
 constexpr size_t kPathBytes = 4096;
@@ -44,6 +44,7 @@ struct ShmPress {
 struct ShmSpec {
     char modulePath[kPathBytes];
     char worldPath[kPathBytes];
+    char sourcePath[kPathBytes];   ///< the student's .c, for the state probe; empty = none
     uint32_t mode;                 ///< WorkerMode
     int32_t profile;               ///< KsProfile
     uint64_t seed;

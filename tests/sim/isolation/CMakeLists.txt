@@ -42,3 +42,6 @@ foreach(profile robot cybersim)
 endforeach()
 ks_cli_scenario(missing_chart 2 "no-such-chart.scxml: error: no such statechart file"
   run ${PROJECT_SOURCE_DIR}/resources/charts/no-such-chart.scxml)
+# The worker reads the controller's state (template shape) into every row: --break can name it.
+ks_cli_scenario(break_on_state 0 "held at tick [0-9]+, t = [0-9.]+ s, state TURN"
+  run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --duration 10 --break "state == TURN")
