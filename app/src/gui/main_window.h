@@ -1,6 +1,8 @@
 // main_window.h - the IDE window: code editor, simulation view, controls, sensors, plots, console, docks.
 #pragma once
 
+#include <memory>
+
 #include <functional>
 
 #include <QMainWindow>
@@ -21,6 +23,10 @@ namespace ks::editor {
 class CodeEditor;
 class FindBar;
 } // namespace ks::editor
+
+namespace ks::sim {
+class MonitorSet;
+}
 
 namespace ks::app {
 
@@ -101,6 +107,13 @@ public:
     WorldEditTool *worldEditTool() const { return m_editTool; }
     QTabWidget *editorTabs() const { return m_tabs; }
 
+    /** Grades the last built controller against the navigation suite, off the GUI thread. */
+    void startGrade();
+
+signals:
+    /** A Grade run finished (score out of maxScore). */
+    void gradeFinished(double score, double maxScore);
+
 protected:
     void closeEvent(QCloseEvent *event) override;
 
@@ -128,6 +141,9 @@ private:
     void onOpenWorldFile();
     void onSaveWorldAs();
     QStringList stateNamesFromSource() const;
+    void restartMonitors();
+    void feedMonitors();
+    void updateLamps();
     ks::sim::SimConfig simConfig() const;
 
     MainWindowOptions m_options;
@@ -148,6 +164,9 @@ private:
     WorldEditTool *m_editTool = nullptr;
     QToolBar *m_worldEditBar = nullptr;
     size_t m_trailFed = 0;   ///< rows already added to the view's trail
+    std::shared_ptr<ks::sim::MonitorSet> m_monitors;   ///< live lamps of the current run
+    size_t m_monitorFed = 0;                           ///< rows already observed by m_monitors
+    bool m_grading = false;
     QTimer *m_autosaveTimer = nullptr;
     QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;

@@ -5,6 +5,7 @@
 #include "gui/console_panel.h"
 #include "gui/diagnostics_panel.h"
 #include "gui/plot_panel.h"
+#include "gui/requirements_panel.h"
 #include "gui/run_controller.h"
 #include "gui/sensor_panel.h"
 #include "gui/sim_view.h"
@@ -39,8 +40,21 @@ void MainWindow::connectRun()
         m_simView->clearTrail();
         m_simView->showStartPose();
         m_plots->rowsChanged();
+        restartMonitors();
     });
     connect(m_run, &RunController::phaseChanged, this, &MainWindow::updateRunActions);
+    connect(m_requirements, &RequirementsPanel::gradeRequested, this, &MainWindow::startGrade);
+    // Clicking a lamp shows the robot and its sensors at that moment (pause first to keep it there).
+    connect(m_requirements, &RequirementsPanel::lampActivated, this, [this](double t_s) {
+        for (const auto &row : m_run->rows()) {
+            if (row.t_s + 1e-9 >= t_s) {
+                m_simView->setRow(row);
+                m_sensors->setRow(row);
+                m_console->appendLine(tr("Showing t = %1 s").arg(row.t_s, 0, 'f', 2), ConsolePanel::Kind::Event);
+                break;
+            }
+        }
+    });
     connect(m_run, &RunController::frame, m_simView, &SimView::setInterpolation);
     connect(m_run, &RunController::consoleLine, this,
             [this](double t, const QString &text) { m_console->appendLine(text, ConsolePanel::Kind::Output, t); });
@@ -94,6 +108,8 @@ void MainWindow::onBuildFinished(bool ok)
 {
     const auto &build = m_run->lastBuild();
     m_diagnostics->setDiagnostics(build.diagnostics);
+    if (!m_grading)
+        m_requirements->setGradeAvailable(ok, ok ? QString() : tr("Fix the build errors, then grade."));
     QList<ks::editor::CodeMarker> markers;
     for (const auto &d : build.diagnostics) {
         if (d.severity == ks::sim::Severity::Note ||
@@ -130,6 +146,7 @@ void MainWindow::onRowsAppended()
     m_simView->setRow(rows.back());
     m_sensors->setRow(rows.back());
     m_plots->rowsChanged();
+    feedMonitors();
 }
 
 void MainWindow::onDiagnosticActivated(const QString &file, int line, int column)

@@ -39,7 +39,7 @@ RequirementsPanel::RequirementsPanel(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_progress);
     m_grade = new QPushButton(tr("Grade"), this);
     layout->addWidget(m_grade);
-    setGradeAvailable(false, tr("Grading is not available in this build yet."));
+    setGradeAvailable(false, tr("Build the controller (F5) to grade it."));
     connect(m_grade, &QPushButton::clicked, this, &RequirementsPanel::gradeRequested);
     connect(m_tree, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem *item, int) {
         const int i = m_tree->indexOfTopLevelItem(item);
