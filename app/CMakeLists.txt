@@ -10,6 +10,7 @@ if(KS_BUILD_GUI)
     src/gui/main_window_files.cpp
     src/gui/main_window_run.cpp
     src/gui/main_window_grade.cpp
+    src/gui/main_window_chart.cpp
     src/gui/plot_panel.cpp
     src/gui/requirements_panel.cpp
     src/gui/run_controller.cpp

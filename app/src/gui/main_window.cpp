@@ -178,6 +178,9 @@ void MainWindow::createActions()
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
     file->addAction(tr("Save &as..."), QKeySequence::SaveAs, this, &MainWindow::onSaveAsAction);
     file->addSeparator();
+    file->addAction(tr("New s&tatechart from template"), this, [this] { newChartFromTemplate(); });
+    file->addAction(tr("Open statec&hart..."), this, &MainWindow::onOpenChartAction);
+    file->addSeparator();
     file->addAction(tr("Open &world..."), this, &MainWindow::onOpenWorldFile);
     file->addAction(tr("Save world as..."), this, &MainWindow::onSaveWorldAs);
     file->addSeparator();

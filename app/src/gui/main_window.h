@@ -27,6 +27,9 @@ class FindBar;
 namespace ks::sim {
 class MonitorSet;
 }
+namespace ks::editor {
+class ChartEditor;
+}
 
 namespace ks::app {
 
@@ -110,6 +113,13 @@ public:
     /** Grades the last built controller against the navigation suite, off the GUI thread. */
     void startGrade();
 
+    /** Opens a statechart (.scxml) in the Statechart tab beside the code editor. */
+    bool openChart(const QString &path);
+    /** Copies the bundled template chart into the workspace (controller.scxml) and opens it. */
+    bool newChartFromTemplate();
+    /** The Statechart tab's editor, null until a chart is opened. */
+    ks::editor::ChartEditor *chartEditor() const { return m_chart; }
+
 signals:
     /** A Grade run finished (score out of maxScore). */
     void gradeFinished(double score, double maxScore);
@@ -142,6 +152,9 @@ private:
     void onSaveWorldAs();
     QStringList stateNamesFromSource() const;
     void restartMonitors();
+    void onOpenChartAction();
+    bool chartTabIsCurrent() const;
+    void buildAndRunChart();
     void feedMonitors();
     void updateLamps();
     ks::sim::SimConfig simConfig() const;
@@ -167,6 +180,8 @@ private:
     std::shared_ptr<ks::sim::MonitorSet> m_monitors;   ///< live lamps of the current run
     size_t m_monitorFed = 0;                           ///< rows already observed by m_monitors
     bool m_grading = false;
+    ks::editor::ChartEditor *m_chart = nullptr;
+    QString m_chartPath;
     QTimer *m_autosaveTimer = nullptr;
     QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;

@@ -95,6 +95,10 @@ void MainWindow::buildAndRun()
         m_warn(tr("Build & Run"), tr("Open a controller or create one from the template first (File menu)."));
         return;
     }
+    if (chartTabIsCurrent()) {
+        buildAndRunChart();
+        return;
+    }
     if (m_editor->isModified() && !save())
         return;
     setWorldEditMode(false);
