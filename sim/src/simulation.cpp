@@ -849,21 +849,28 @@ struct Simulation::Impl {
 namespace {
 
 /**
- * The spare Impl block of this thread. Plain data on purpose: no destructor runs at exit, so a
- * Simulation destroyed during static destruction never touches a destroyed object (the block
- * stays reachable from thread-local storage until the process ends).
+ * The spare Impl block of this thread. It is freed when the thread ends (a worker thread such as
+ * the virtual Kobuki's must not leak it); after that, `closed` sends every block straight back to
+ * the allocator, so a Simulation destroyed later (static destruction) never caches into it.
  */
 struct SpareBlock {
-    void *block;
-    size_t size;
+    void *block = nullptr;
+    size_t size = 0;
+    bool closed = false;
+    ~SpareBlock()
+    {
+        ::operator delete(block);
+        block = nullptr;
+        closed = true;
+    }
 };
-thread_local SpareBlock t_spare = {nullptr, 0};
+thread_local SpareBlock t_spare;
 
 } // namespace
 
 void *Simulation::Impl::operator new(size_t size)
 {
-    if (t_spare.block && t_spare.size == size) {
+    if (!t_spare.closed && t_spare.block && t_spare.size == size) {
         void *p = t_spare.block;
         t_spare.block = nullptr;
         return p;
@@ -873,7 +880,7 @@ void *Simulation::Impl::operator new(size_t size)
 
 void Simulation::Impl::operator delete(void *p, size_t size)
 {
-    if (!t_spare.block) {
+    if (!t_spare.closed && !t_spare.block) {
         t_spare.block = p;
         t_spare.size = size;
         return;
