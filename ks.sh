@@ -4,6 +4,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$here"
+# ccache keys on paths relative to the checkout, so a fresh clone elsewhere reuses the cache.
+export CCACHE_BASEDIR="$here"
 
 PACKAGES=(qt6-base-dev qt6-base-dev-tools libqscintilla2-qt6-dev libbox2d-dev libeigen3-dev
   libssh-dev libgtest-dev libgmock-dev ninja-build ccache cmake g++ clang libclang-rt-14-dev

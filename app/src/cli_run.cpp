@@ -100,24 +100,6 @@ const char *endName(RunEnd e)
     return "error";
 }
 
-/** "B0@1.5" -> press of B0 at 1.5 s; false with a message on anything else. */
-bool parsePress(const std::string &text, PressDef *press, std::string *error)
-{
-    const auto at = text.find('@');
-    if (text.size() < 4 || (text[0] != 'B' && text[0] != 'b') || at != 2 || text[1] < '0' || text[1] > '2') {
-        *error = "--press '" + text + "': expected B0@SECONDS, B1@SECONDS or B2@SECONDS (e.g. B0@1.0)";
-        return false;
-    }
-    char *end = nullptr;
-    const double t = std::strtod(text.c_str() + 3, &end);
-    if (end == text.c_str() + 3 || *end || !(t >= 0.0) || !std::isfinite(t)) {
-        *error = "--press '" + text + "': '" + text.substr(3) + "' is not a time in seconds >= 0";
-        return false;
-    }
-    *press = PressDef{text[1] - '0', t, 0.25};
-    return true;
-}
-
 void printSensors(std::ostream &out, const TraceRow &r)
 {
     const KobukiSensors_t &s = r.sensors;
@@ -222,7 +204,7 @@ int cmdRun(const Args &args)
     for (const auto &text : p.all("--press")) {
         PressDef press;
         std::string error;
-        if (!parsePress(text, &press, &error)) {
+        if (!ks::sim::parsePress(text, press, &error)) {
             std::cerr << "kobuki-studio run: " << error << '\n';
             return kExitUsage;
         }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -722,6 +723,34 @@ std::optional<WorldDef> resolveWorld(const std::string &nameOrPath, Diagnostics 
                            near.empty() ? "see 'kobuki-studio list worlds'"
                                         : "did you mean '" + near + "'? (see 'kobuki-studio list worlds')"});
     return std::nullopt;
+}
+
+bool parsePress(const std::string &text, PressDef &out, std::string *error)
+{
+    const auto fail = [&](const std::string &why) {
+        if (error)
+            *error = "--press '" + text + "': " + why;
+        return false;
+    };
+    if (text.size() < 4 || (text[0] != 'B' && text[0] != 'b') || text[1] < '0' || text[1] > '2' ||
+        text[2] != '@')
+        return fail("expected B0@SECONDS or B0@SECONDS:HOLD (buttons B0..B2, e.g. B0@1.0)");
+    const char *begin = text.c_str() + 3;
+    char *end = nullptr;
+    const double at = std::strtod(begin, &end);
+    if (end == begin || !std::isfinite(at) || at < 0.0)
+        return fail("'" + text.substr(3) + "' is not a time in seconds >= 0 (expected B0@SECONDS)");
+    double hold = 0.25;
+    if (*end == ':') {
+        const char *holdText = end + 1;
+        hold = std::strtod(holdText, &end);
+        if (end == holdText || !std::isfinite(hold) || hold <= 0.0)
+            return fail("the hold time after ':' must be seconds > 0 (e.g. B0@1.0:0.5)");
+    }
+    if (*end)
+        return fail("unexpected '" + std::string(end) + "' (expected B0@SECONDS or B0@SECONDS:HOLD)");
+    out = PressDef{text[1] - '0', at, hold};
+    return true;
 }
 
 } // namespace ks::sim

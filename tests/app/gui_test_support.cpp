@@ -1,6 +1,11 @@
 // gui_test_support.cpp - one offscreen QApplication per test process, with private XDG directories.
 #include "gui_test_support.h"
 
+#include "gui/main_window.h"
+#include "gui/sim_view.h"
+
+#include <gtest/gtest.h>
+
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -57,6 +62,28 @@ void writeText(const QString &path, const QString &text)
     QFile f(path);
     if (f.open(QIODevice::WriteOnly | QIODevice::Truncate))
         f.write(text.toUtf8());
+}
+
+std::unique_ptr<MainWindow> makeTestWindow()
+{
+    ensureApp();
+    MainWindowOptions o;
+    o.restoreSession = false;
+    auto window = std::make_unique<MainWindow>(o);
+    window->setAsker([](const QString &, const QString &) { return true; });
+    window->setWarner([](const QString &t, const QString &m) {
+        ADD_FAILURE() << "error dialog '" << t.toStdString() << "': " << m.toStdString();
+    });
+    window->show();
+    return window;
+}
+
+void clickPlay(SimView *view)
+{
+    const QPoint b0 = view->buttonRect(0).center().toPoint();
+    QTest::mousePress(view, Qt::LeftButton, {}, b0);
+    QTest::qWait(300);   // longer than a control tick, so the controller sees the press
+    QTest::mouseRelease(view, Qt::LeftButton, {}, b0);
 }
 
 } // namespace ks::app::test

@@ -2,9 +2,15 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 
 #include <QString>
 #include <QTemporaryDir>
+
+namespace ks::app {
+class MainWindow;
+class SimView;
+}
 
 namespace ks::app::test {
 
@@ -18,5 +24,14 @@ bool waitFor(const std::function<bool()> &done, int timeout_ms = 10000);
 QString readText(const QString &path);
 /** Writes a file (non-atomically, like an outside editor would). */
 void writeText(const QString &path, const QString &text);
+
+/**
+ * A shown IDE window that touches no user settings, answers every question "yes" and turns
+ * every error dialog into a test failure (the dialog's title and text in the message).
+ */
+std::unique_ptr<MainWindow> makeTestWindow();
+
+/** Presses the virtual Play button (B0) with the mouse, long enough for the controller to see it. */
+void clickPlay(SimView *view);
 
 } // namespace ks::app::test

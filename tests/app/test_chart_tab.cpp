@@ -23,16 +23,9 @@ using ks::app::test::waitFor;
 
 TEST(ChartTab, TheTemplateChartRunsFromItsTabAndWaitsForPlay)
 {
-    ks::app::test::ensureApp();
     QTemporaryDir dir;
-    MainWindowOptions o;
-    o.restoreSession = false;
-    MainWindow window(o);
-    window.setAsker([](const QString &, const QString &) { return true; });
-    window.setWarner([](const QString &t, const QString &m) {
-        ADD_FAILURE() << "error dialog '" << t.toStdString() << "': " << m.toStdString();
-    });
-    window.show();
+    const auto owner = ks::app::test::makeTestWindow();
+    MainWindow &window = *owner;
     ASSERT_TRUE(window.newFromTemplate(dir.filePath("ws")));
     const QString handWritten = readText(window.workspace()->controllerPath());
 
@@ -60,11 +53,7 @@ TEST(ChartTab, TheTemplateChartRunsFromItsTabAndWaitsForPlay)
     EXPECT_LT(moved(), 0.005) << "the chart's controller moved before Play";
     EXPECT_GE(run->rows().back().state, 0) << "the state of the generated controller is not known";
 
-    SimView *view = window.simView();
-    const QPoint b0 = view->buttonRect(0).center().toPoint();
-    QTest::mousePress(view, Qt::LeftButton, {}, b0);
-    QTest::qWait(300);
-    QTest::mouseRelease(view, Qt::LeftButton, {}, b0);
+    ks::app::test::clickPlay(window.simView());
     EXPECT_TRUE(waitFor([&] { return moved() > 0.10; }, 20000))
         << "the chart's controller did not drive after Play (moved " << moved() << " m)";
 }

@@ -29,15 +29,7 @@ const RequirementLamp *lamp(const QList<RequirementLamp> &lamps, const QString &
 struct LampFixture {
     LampFixture()
     {
-        ks::app::test::ensureApp();
-        MainWindowOptions o;
-        o.restoreSession = false;
-        window = std::make_unique<MainWindow>(o);
-        window->setAsker([](const QString &, const QString &) { return true; });
-        window->setWarner([](const QString &t, const QString &m) {
-            ADD_FAILURE() << "error dialog '" << t.toStdString() << "': " << m.toStdString();
-        });
-        window->show();
+        window = ks::app::test::makeTestWindow();
         EXPECT_TRUE(window->newFromTemplate(dir.filePath("ws")));
     }
     QTemporaryDir dir;

@@ -36,15 +36,7 @@ ks::sim::WorldDef openFloor()
 struct RunFixture {
     RunFixture()
     {
-        ks::app::test::ensureApp();
-        MainWindowOptions o;
-        o.restoreSession = false;
-        window = std::make_unique<MainWindow>(o);
-        window->setAsker([](const QString &, const QString &) { return true; });
-        window->setWarner([](const QString &t, const QString &m) {
-            ADD_FAILURE() << "error dialog '" << t.toStdString() << "': " << m.toStdString();
-        });
-        window->show();
+        window = ks::app::test::makeTestWindow();
         EXPECT_TRUE(window->newFromTemplate(dir.filePath("ws")));
         window->worldDocument()->load(openFloor());
     }
@@ -55,11 +47,7 @@ struct RunFixture {
     }
     void clickPlay()
     {
-        SimView *view = window->simView();
-        const QPoint b0 = view->buttonRect(0).center().toPoint();
-        QTest::mousePress(view, Qt::LeftButton, {}, b0);
-        QTest::qWait(300);   // longer than a control tick, so the controller sees the press
-        QTest::mouseRelease(view, Qt::LeftButton, {}, b0);
+        ks::app::test::clickPlay(window->simView());
     }
     double distanceFromStart() const
     {

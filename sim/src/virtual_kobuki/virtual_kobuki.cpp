@@ -194,19 +194,4 @@ bool VirtualKobuki::writeCommandsCsv(const std::string &path, std::string *error
     return bool(out);
 }
 
-bool parsePress(const std::string &text, PressDef &out, std::string *error)
-{
-    int button = -1;
-    double at = 0, hold = 0.25;
-    char extra = 0;
-    int n = std::sscanf(text.c_str(), "B%d@%lf:%lf%c", &button, &at, &hold, &extra);
-    if (n < 2 || n > 3 || button < 0 || button > 2 || at < 0 || hold <= 0) {
-        if (error)
-            *error = "press '" + text + "': expected B0@SECONDS or B0@SECONDS:HOLD (buttons B0..B2)";
-        return false;
-    }
-    out = PressDef{button, at, hold};
-    return true;
-}
-
 } // namespace ks::sim

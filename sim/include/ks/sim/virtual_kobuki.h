@@ -102,7 +102,4 @@ private:
     std::atomic<int> m_pressHold_ms{250};
 };
 
-/** Parses "B0@2.5" or "B0@2.5:0.4" (button, time s, hold s) into a press; false on bad text. */
-bool parsePress(const std::string &text, PressDef &out, std::string *error);
-
 } // namespace ks::sim

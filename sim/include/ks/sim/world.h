@@ -66,6 +66,12 @@ struct PressDef {
     double hold_s = 0.25;             ///< how long the button stays down
 };
 
+/**
+ * Parses a command-line press "B0@2.5" or "B0@2.5:0.4" (button B0..B2, time s, hold s). On bad
+ * text returns false and sets *error to "--press 'TEXT': expected ..." (options share the form).
+ */
+bool parsePress(const std::string &text, PressDef &out, std::string *error);
+
 /** A goal region for timeliness monitors. */
 struct GoalDef {
     Polygon outline;
