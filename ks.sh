@@ -6,6 +6,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$here"
 # ccache keys on paths relative to the checkout, so a fresh clone elsewhere reuses the cache.
 export CCACHE_BASEDIR="$here"
+export CCACHE_NOHASHDIR=1   # debug info keeps relative paths; the cwd must not split the cache
 
 PACKAGES=(qt6-base-dev qt6-base-dev-tools libqscintilla2-qt6-dev libbox2d-dev libeigen3-dev
   libssh-dev libgtest-dev libgmock-dev ninja-build ccache cmake g++ clang libclang-rt-14-dev
