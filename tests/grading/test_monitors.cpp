@@ -283,24 +283,42 @@ TEST(WheelDropR2cii, AllowsADropOfUpToThreeSeconds)
     ok.run(1.0, 100, 100).run(2.9, -100, -100, ks::test::dropLeft).run(1.0, -100, -100);
     EXPECT_VERDICT(judge("R2c-ii", ok.rows()), Verdict::Pass);
     auto bad = started();
-    bad.run(1.0, 100, 100).run(3.2, 100, 100, ks::test::dropLeft);
+    bad.run(1.0, 100, 100).run(3.2, -100, -100, ks::test::dropLeft);
     EXPECT_VERDICT(judge("R2c-ii", bad.rows()), Verdict::Fail);
+}
+
+TEST(WheelDropR2cii, FailsWhenItKeepsDrivingForwardOverADroppedWheel)
+{
+    // Backing out within 0.24 s (3 control periods) is recovering; driving on for 0.4 s is not.
+    auto ok = started();
+    ok.run(1.0, 100, 100).run(0.24, 100, 100, ks::test::dropLeft).run(1.0, -100, -100, ks::test::dropLeft);
+    EXPECT_VERDICT(judge("R2c-ii", ok.rows()), Verdict::Pass);
+    auto bad = started();
+    bad.run(1.0, 100, 100).run(0.4, 100, 100, ks::test::dropLeft).run(1.0, -100, -100);
+    auto r = judge("R2c-ii", bad.rows());
+    EXPECT_VERDICT(r, Verdict::Fail);
+    ASSERT_TRUE(r.failure);
+    EXPECT_NE(r.failure->detail.find("still driving forward"), std::string::npos) << r.failure->detail;
+    // Turning in place over a dropped wheel is not driving on.
+    auto turn = started();
+    turn.run(1.0, 100, 100).run(1.0, -100, 100, ks::test::dropLeft).run(1.0, 100, 100);
+    EXPECT_VERDICT(judge("R2c-ii", turn.rows()), Verdict::Pass);
 }
 
 TEST(WheelDropR2cii, FailsOnTheThirdDropIntoTheSameHazard)
 {
     auto two = started();
     for (int i = 0; i < 2; ++i)
-        two.run(0.5, 100, 100, ks::test::dropLeft).run(1.0, -100, -100);
+        two.run(0.5, -100, -100, ks::test::dropLeft).run(1.0, 100, 100);
     EXPECT_VERDICT(judge("R2c-ii", two.rows()), Verdict::Pass);
     auto three = two;
-    three.run(0.5, 100, 100, ks::test::dropLeft).run(1.0, -100, -100);
+    three.run(0.5, -100, -100, ks::test::dropLeft).run(1.0, 100, 100);
     auto r = judge("R2c-ii", three.rows());
     EXPECT_VERDICT(r, Verdict::Fail);
     // Wheels up for less than newDropGap_s do not count as a new drop.
     auto bounce = started();
     for (int i = 0; i < 4; ++i)
-        bounce.run(0.4, 100, 100, ks::test::dropLeft).run(0.24, -100, -100);
+        bounce.run(0.4, -100, -100, ks::test::dropLeft).run(0.24, 100, 100);
     EXPECT_VERDICT(judge("R2c-ii", bounce.rows()), Verdict::Pass);
 }
 

@@ -267,9 +267,21 @@ public:
             if (m_dropped)
                 m_released_s = row.t_s;
             m_dropped = false;
+            m_driveOn_s = -1.0;
             return;
         }
         markExercised();
+        // Recovering starts with not driving on over the hazard (as R2c-iii's push for a bump).
+        if (forwardCmd_mm_s(row) > threshold("forwardCmd_mm_s")) {
+            if (m_driveOn_s < 0.0)
+                m_driveOn_s = row.t_s;
+            if (row.t_s - m_driveOn_s > threshold("driveOn_s"))
+                fail(row, hint,
+                     "still driving forward " + num(row.t_s - m_driveOn_s, 2) +
+                         " s after a wheel dropped (allowed " + num(threshold("driveOn_s"), 2) + " s)");
+        } else {
+            m_driveOn_s = -1.0;
+        }
         if (!m_dropped) {
             m_dropped = true;
             m_since_s = row.t_s;
@@ -298,7 +310,7 @@ public:
 private:
     PlayTracker m_play;
     bool m_dropped = false, m_metHole = false;
-    double m_since_s = 0.0, m_released_s = -1.0;
+    double m_since_s = 0.0, m_released_s = -1.0, m_driveOn_s = -1.0;
     std::map<int, int> m_drops;
 };
 
@@ -559,7 +571,9 @@ void addRequirementMonitors(std::vector<MonitorInfo> &r)
                  "requirement", "",
                  {{"maxDropped_s", 3.0, "time a wheel may stay dropped"},
                   {"maxDropsPerHazard", 2.0, "drops into the same hazard allowed"},
-                  {"newDropGap_s", 0.5, "wheels up this long before a drop counts as a new one"}},
+                  {"newDropGap_s", 0.5, "wheels up this long before a drop counts as a new one"},
+                  {"driveOn_s", 0.3, "time it may keep commanding forward motion with a wheel dropped"},
+                  {"forwardCmd_mm_s", 5.0, "commanded forward speed that counts as driving on"}},
                  &makeMonitor<WheelDropMonitor>});
     r.push_back({"R2c-iii", "objects",
                  "it avoids objects in its path; touching is fine if it changes course at once",
