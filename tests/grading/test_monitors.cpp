@@ -186,6 +186,29 @@ TEST(GroundOrientationR2a, IsNotExercisedWithoutAPauseOrWithoutALongStraightDriv
     EXPECT_VERDICT(judge("R2a", pauseResume(30.0, 7.5).rows()), Verdict::NotExercised);
 }
 
+TEST(GroundOrientationR2a, JudgesAPausedAvoidanceOnlyOnceTheRobotTurnsBack)
+{
+    const double t90 = 90.0 * kDeg / (0.2 / 0.230), t50 = 50.0 * kDeg / (0.2 / 0.230);
+    // Bump, turn 90 deg away, pause and resume in the turn, escape, then drive on.
+    auto avoid = [&] {
+        auto b = started();
+        b.run(1.0, 150, 150).tick(-100, -100, ks::test::bumpCenter).run(0.8, -100, -100);
+        b.run(t90 / 2, 100, -100).press().run(1.0, 0, 0).press().run(0.3, 0, 0).run(t90 / 2, 100, -100);
+        return b;
+    };
+    // Never turning back is not a heading "returned to": R2c-v's failure, not R2a's.
+    auto never = avoid();
+    never.run(10.0, 150, 150);
+    EXPECT_VERDICT(judge("R2a", never.rows()), Verdict::NotExercised);
+    // Turning back 50 of the 90 deg and driving on 40 deg off: the pause changed the heading.
+    auto wrong = avoid();
+    wrong.run(2.0, 150, 150).run(t50, -100, 100).run(10.0, 150, 150);
+    EXPECT_VERDICT(judge("R2a", wrong.rows()), Verdict::Fail);
+    auto right = avoid();
+    right.run(2.0, 150, 150).run(t90, -100, 100).run(10.0, 150, 150);
+    EXPECT_VERDICT(judge("R2a", right.rows()), Verdict::Pass);
+}
+
 // ---- R2b ---------------------------------------------------------------------------------------
 TEST(DriveR2b, PassesAStraightDriveAlongTheGroundOrientation)
 {
@@ -374,6 +397,11 @@ TEST(RobustnessR2civ, FailsWhenAnAvoidanceMonitorFailsAndStopsCheckingAtTheGoal)
     EXPECT_VERDICT(r, Verdict::Fail);
     ASSERT_TRUE(r.failure);
     EXPECT_NE(r.failure->detail.find("R2c-iii"), std::string::npos) << r.failure->detail;
+    // Judged alongside R2c-iii, the push is R2c-iii's failure only: it is charged once.
+    auto both = evaluateTrace({"R2c-iii", "R2c-iv"}, {}, {}, b.rows(), {b.rows().back().t_s, false, ""}, nullptr);
+    ASSERT_EQ(both.size(), 2u);
+    EXPECT_EQ(both[0].verdict, Verdict::Fail) << "R2c-iii reports the push";
+    EXPECT_NE(both[1].verdict, Verdict::Fail) << "R2c-iv must not charge the push R2c-iii already reports";
 
     MonitorContext ctx;
     GoalDef goal;

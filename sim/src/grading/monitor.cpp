@@ -115,8 +115,11 @@ bool MonitorSet::add(const std::string &id, const Thresholds &overrides, std::st
 
 void MonitorSet::start(const MonitorContext &context)
 {
+    MonitorContext shared = context;
+    for (const auto &m : m_monitors)
+        shared.alongside.push_back(m->info().id);
     for (auto &m : m_monitors)
-        m->start(context);
+        m->start(shared);
 }
 
 void MonitorSet::observe(const TraceRow &row)

@@ -66,6 +66,15 @@ public:
             if (m_armed)
                 m_resume_s = row.t_s;
         }
+        if (m_play.started()) {
+            const double err = std::fabs(m_play.headingError_deg(row));
+            if (hazard(row)) {
+                m_avoiding = true;
+                m_peakErr_deg = err;
+            } else if (m_avoiding) {
+                m_peakErr_deg = std::max(m_peakErr_deg, err);
+            }
+        }
         if (!m_armed || !m_play.running())
             return;
         const bool straight = row.forwardSpeed_m_s > threshold("straightSpeed_m_s") &&
@@ -75,8 +84,14 @@ public:
             resetSegment();
             return;
         }
-        if (m_segTime_s == 0.0 && m_segErrSum == 0.0)
+        if (m_segTime_s == 0.0 && m_segErrSum == 0.0) {
+            // After an avoidance, a drive is a heading "returned to" only once the robot has turned
+            // back towards the ground orientation; one that never turns back is R2c-v's failure.
+            const double err = std::fabs(m_play.headingError_deg(row));
+            if (m_avoiding && m_peakErr_deg - err < threshold("returnTurn_deg"))
+                return;
             m_segStart = row;
+        }
         m_segTime_s += m_play.dt();
         m_segErrSum += m_play.headingError_deg(row) * m_play.dt();
         if (m_segTime_s >= threshold("straightHold_s")) {
@@ -105,7 +120,8 @@ private:
         m_segErrSum = 0.0;
     }
     PlayTracker m_play;
-    bool m_armed = false;
+    bool m_armed = false, m_avoiding = false;
+    double m_peakErr_deg = 0.0;
     double m_resume_s = 0.0;
     double m_segTime_s = 0.0, m_segErrSum = 0.0;
     TraceRow m_segStart;
@@ -353,14 +369,16 @@ private:
 // ---- R2c-iv robustness -------------------------------------------------------------------------
 class RobustnessMonitor : public Monitor {
 public:
-    RobustnessMonitor(const MonitorInfo &info, const Thresholds &values) : Monitor(info, values)
-    {
-        for (const char *id : {"R2c-i", "R2c-ii", "R2c-iii"})
-            m_parts.push_back(createMonitor(id, {}, nullptr));
-    }
+    using Monitor::Monitor;
     void start(const MonitorContext &ctx) override
     {
         Monitor::start(ctx);
+        // Each failure is charged once: a part judged alongside reports its own failures.
+        m_parts.clear();
+        for (const char *id : {"R2c-i", "R2c-ii", "R2c-iii"}) {
+            if (std::find(ctx.alongside.begin(), ctx.alongside.end(), id) == ctx.alongside.end())
+                m_parts.push_back(createMonitor(id, {}, nullptr));
+        }
         for (auto &p : m_parts)
             p->start(ctx);
     }
@@ -552,7 +570,8 @@ void addRequirementMonitors(std::vector<MonitorInfo> &r)
                  {{"tolerance_deg", 10.0, "allowed difference of the heading driven after a resume"},
                   {"straightHold_s", 8.0, "straight, clear driving that defines the heading returned to"},
                   {"straightSpeed_m_s", 0.01, "minimum forward speed of that straight drive"},
-                  {"straightYawRate_deg_s", 3.0, "maximum yaw rate of that straight drive"}},
+                  {"straightYawRate_deg_s", 3.0, "maximum yaw rate of that straight drive"},
+                  {"returnTurn_deg", 10.0, "turn back towards the ground orientation after an avoidance that makes a drive a return"}},
                  &makeMonitor<GroundOrientationMonitor>});
     r.push_back({"R2b", "drive",
                  "on level ground and clear of obstacles it keeps the ground orientation and drives forward",

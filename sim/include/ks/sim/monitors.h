@@ -62,6 +62,9 @@ struct MonitorContext {
     std::optional<GoalDef> goal;        ///< the scenario's goal region (overrides the world's)
     double controlPeriod_s = 0.080;
     double duration_s = 60.0;           ///< planned run length
+    /// Ids of the monitors judged together with this one (MonitorSet fills it). A composite
+    /// monitor (R2c-iv) does not charge again a failure that one of these already reports.
+    std::vector<std::string> alongside;
 };
 
 /** How the run ended (R4c takes this as input). */
