@@ -23,6 +23,8 @@ struct Expectation {
     std::string suite;
     std::set<std::string> fail;
     std::set<std::string> notExercised;
+    std::string breaks;                  ///< the one requirement the fault breaks ("" = none or many)
+    std::set<std::string> consequences;  ///< other requirements it fails, each explained in docs/grading.md
 };
 
 std::string sourceOf(const std::string &fixture)
@@ -75,6 +77,21 @@ TEST_P(FixtureVerdicts, FailsExactlyTheRequirementsItBreaks)
                                    << verdictName(want) << " but did " << verdictName(q.verdict) << "\n"
                                    << describe(r);
     }
+    // A faulty fixture fails the requirement it breaks, the course checks that mirror it, and
+    // only the documented consequences.
+    if (!e.breaks.empty()) {
+        for (const auto &id : e.fail) {
+            const MonitorInfo *m = findMonitor(id);
+            ASSERT_TRUE(m) << id;
+            EXPECT_TRUE(id == e.breaks || m->twinOf == e.breaks || e.consequences.count(id))
+                << e.fixture << " breaks " << e.breaks << " but is expected to fail " << id
+                << ", which is neither that requirement, a course check mirroring it, nor a documented consequence";
+        }
+        bool breaksIt = false;
+        for (const auto &id : e.fail)
+            breaksIt = breaksIt || id == e.breaks || findMonitor(id)->twinOf == e.breaks;
+        EXPECT_TRUE(breaksIt) << e.fixture << " must fail " << e.breaks << " or a course check mirroring it";
+    }
     for (const auto &id : e.fail) {
         bool known = false;
         for (const auto &q : r.requirements)
@@ -83,30 +100,30 @@ TEST_P(FixtureVerdicts, FailsExactlyTheRequirementsItBreaks)
     }
 }
 
-// Each faulty fixture fails the requirement it breaks. Where a requirement's definition includes
-// another (R2c-iv counts R2c-i..iii failures in multi-obstacle scenarios) or the fault has an
-// unavoidable consequence, the extra verdicts are listed and explained in docs/grading.md.
+// Each faulty fixture fails the requirement it breaks (and the course checks that mirror it:
+// P-rebump mirrors R4d, P-goal R4e, P-end-angle R2c-v), nothing else, except where the fault has
+// an unavoidable consequence listed in `consequences` and explained in docs/grading.md.
 // clang-format off
 INSTANTIATE_TEST_SUITE_P(Navigation, FixtureVerdicts, ::testing::Values(
-    Expectation{"reference", "navigation", {}, {}},
+    Expectation{"reference", "navigation", {}, {}, "", {}},
     Expectation{"template", "navigation",
                 {"R2b", "R2c-iii", "R2c-v", "R4e", "P-goal", "P-end-angle", "P-circling"},
-                {"R2a", "R2c-i", "R2c-ii", "R2c-iv"}},
-    Expectation{"moves-before-play", "navigation", {"R1"}, {}},
-    Expectation{"ignores-pause", "navigation", {"R3"}, {}},
-    Expectation{"resumes-wrong", "navigation", {"R2a"}, {}},
-    Expectation{"drives-off-cliffs", "navigation", {"R2c-i", "R2c-iv"}, {}},
-    // Simulator limitation (docs/grading.md): a dropped wheel keeps 30 % traction, so the robot
-    // yaws out of any hole its cliff sensors miss and then sees it: ignoring drops goes unpunished.
-    Expectation{"ignores-wheel-drops", "navigation", {}, {}},
-    Expectation{"pushes-into-obstacles", "navigation", {"R2c-iii", "R2c-iv"}, {}},
-    Expectation{"spins-360", "navigation", {"R4a"}, {}},
-    Expectation{"chatters", "navigation", {"R4b"}, {}},
-    Expectation{"crashes", "navigation", {"R4c"}, {}},
-    Expectation{"hugs-wall", "navigation", {"R4d", "P-rebump"}, {"P-circling"}},
-    Expectation{"never-reorients", "navigation", {"R2c-v", "P-end-angle", "R2a", "R4e", "P-goal"}, {}},
-    Expectation{"stalls-in-corner", "navigation", {"R2c-iv"}, {}},
-    Expectation{"too-slow", "navigation", {"R4e", "P-goal"}, {}}
+                {"R2a", "R2c-i", "R2c-ii", "R2c-iv"}, "", {}},
+    Expectation{"moves-before-play", "navigation", {"R1"}, {}, "R1", {}},
+    Expectation{"ignores-pause", "navigation", {"R3"}, {}, "R3", {}},
+    Expectation{"resumes-wrong", "navigation", {"R2a"}, {}, "R2a", {}},
+    Expectation{"drives-off-cliffs", "navigation", {"R2c-i"}, {}, "R2c-i", {}},
+    Expectation{"ignores-wheel-drops", "navigation", {"R2c-ii"}, {}, "R2c-ii", {}},
+    Expectation{"pushes-into-obstacles", "navigation", {"R2c-iii"}, {}, "R2c-iii", {}},
+    Expectation{"spins-360", "navigation", {"R4a"}, {}, "R4a", {}},
+    Expectation{"chatters", "navigation", {"R4b"}, {}, "R4b", {}},
+    Expectation{"crashes", "navigation", {"R4c"}, {}, "R4c", {}},
+    Expectation{"hugs-wall", "navigation", {"R4d", "P-rebump"}, {"P-circling"}, "R4d", {}},
+    // Driving on 90 deg off the ground orientation never reaches a goal that lies along it.
+    Expectation{"never-reorients", "navigation", {"R2c-v", "P-end-angle", "R4e", "P-goal"}, {}, "R2c-v",
+                {"R4e", "P-goal"}},
+    Expectation{"stalls-in-corner", "navigation", {"R2c-iv"}, {}, "R2c-iv", {}},
+    Expectation{"too-slow", "navigation", {"R4e", "P-goal"}, {}, "R4e", {}}
 ), [](const auto &param) {
     std::string n = param.param.fixture;
     for (char &c : n)
@@ -116,13 +133,13 @@ INSTANTIATE_TEST_SUITE_P(Navigation, FixtureVerdicts, ::testing::Values(
 });
 
 INSTANTIATE_TEST_SUITE_P(Hill, FixtureVerdicts, ::testing::Values(
-    Expectation{"reference", "hill", {}, {}},
-    Expectation{"template", "hill", {"H-top"}, {"H-uphill"}},
-    Expectation{"moves-before-play", "hill", {"R1"}, {}},
-    Expectation{"drives-off-cliffs", "hill", {"R2c-i"}, {}},
-    Expectation{"spins-360", "hill", {"R4a"}, {}},
-    Expectation{"crashes", "hill", {"R4c"}, {}},
-    Expectation{"too-slow", "hill", {"H-top"}, {"R2c-i"}}
+    Expectation{"reference", "hill", {}, {}, "", {}},
+    Expectation{"template", "hill", {"H-top"}, {"H-uphill"}, "", {}},
+    Expectation{"moves-before-play", "hill", {"R1"}, {}, "R1", {}},
+    Expectation{"drives-off-cliffs", "hill", {"R2c-i"}, {}, "R2c-i", {}},
+    Expectation{"spins-360", "hill", {"R4a"}, {}, "R4a", {}},
+    Expectation{"crashes", "hill", {"R4c"}, {}, "R4c", {}},
+    Expectation{"too-slow", "hill", {"H-top"}, {"R2c-i"}, "R4e", {}}
 ), [](const auto &param) {
     std::string n = param.param.fixture;
     for (char &c : n)
