@@ -19,6 +19,12 @@ if(KS_BUILD_GUI)
     src/gui/workspace.cpp
     src/gui/world_document.cpp
     src/gui/world_edit_tool.cpp
+    # ---- debugging ----
+    src/gui/breakpoint_panel.cpp
+    src/gui/debug_controller.cpp
+    src/gui/debug_panel.cpp
+    src/gui/main_window_debug.cpp
+    src/gui/timeline_widget.cpp
   )
   add_library(ks::app_gui ALIAS ks_app_gui)
   set_target_properties(ks_app_gui PROPERTIES AUTOMOC ON)

@@ -52,6 +52,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     createActions();
     createRunToolBar();
     connectRun();
+    createDebugging();
     connect(m_workspace, &Workspace::changedOnDisk, this, &MainWindow::onChangedOnDisk);
     m_autosaveTimer->setInterval(options.autosaveInterval_ms);
     connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
@@ -213,8 +214,9 @@ void MainWindow::createActions()
     m_resetAction->setToolTip(tr("Restart the run from the start pose; world edits are kept"));
     run->addSeparator();
     QAction *bp = run->addAction(tr("Toggle &breakpoint"), QKeySequence(Qt::Key_F9), this,
-                                 [this] { m_editor->toggleBreakpoint(m_editor->currentLine()); });
-    bp->setToolTip(tr("Breakpoints are shown in the margin; stopping at them comes with the debugger"));
+                                 &MainWindow::toggleBreakpointAtCursor);
+    bp->setToolTip(tr("Break on the selected chart state or transition, the selected state in the state list, "
+                      "or the editor's line (a `case STATE:` line breaks on entering STATE) (F9)"));
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     for (QDockWidget *d : findChildren<QDockWidget *>())

@@ -33,8 +33,14 @@ class ChartEditor;
 
 namespace ks::app {
 
+class BreakpointPanel;
 class ConsolePanel;
+class DebugController;
 class DiagnosticsPanel;
+class StateListPanel;
+class TimelinePanel;
+class VariablesPanel;
+class WhyNotPanel;
 class PlotPanel;
 class RequirementsPanel;
 class RunController;
@@ -120,6 +126,24 @@ public:
     /** The Statechart tab's editor, null until a chart is opened. */
     ks::editor::ChartEditor *chartEditor() const { return m_chart; }
 
+    // ---- debugging ----
+    DebugController *debugController() const { return m_debug; }
+    BreakpointPanel *breakpointPanel() const { return m_breakpointPanel; }
+    StateListPanel *stateListPanel() const { return m_stateList; }
+    VariablesPanel *variablesPanel() const { return m_variables; }
+    WhyNotPanel *whyNotPanel() const { return m_whyNot; }
+    TimelinePanel *timelinePanel() const { return m_timeline; }
+    /** Continues a stopped or paused run (F5 while stopped with nothing edited). */
+    void debugContinue();
+    /** Shows row `index` everywhere (world view, sensors, variables, why-not); pauses a running run. */
+    void scrubTo(int index);
+    /** Index of the row shown by a scrub or a stop, -1 = the latest row. */
+    int shownRow() const { return m_shownRow; }
+    /** Rewinds the run to the shown row and runs on from it (Continue from here). */
+    bool continueFromHere();
+    /** F9: a breakpoint on the selected chart element, on the state list's selection, or on the editor's line. */
+    void toggleBreakpointAtCursor();
+
 signals:
     /** A Grade run finished (score out of maxScore). */
     void gradeFinished(double score, double maxScore);
@@ -158,6 +182,14 @@ private:
     void feedMonitors();
     void updateLamps();
     ks::sim::SimConfig simConfig() const;
+    // ---- debugging ----
+    void createDebugging();
+    void onDebugRowsAppended();
+    void onDebugBuildFinished(bool ok);
+    void showDebugRow(size_t index);
+    void refreshDebugMarks();
+    bool debugShouldContinue() const;
+    void connectChartDebugging();
 
     MainWindowOptions m_options;
     Asker m_ask;
@@ -198,6 +230,17 @@ private:
     QLabel *m_rtfLabel = nullptr;
     QLabel *m_timeLabel = nullptr;
     bool m_reloadPromptOpen = false;
+    // ---- debugging ----
+    DebugController *m_debug = nullptr;
+    BreakpointPanel *m_breakpointPanel = nullptr;
+    StateListPanel *m_stateList = nullptr;
+    VariablesPanel *m_variables = nullptr;
+    WhyNotPanel *m_whyNot = nullptr;
+    TimelinePanel *m_timeline = nullptr;
+    QTimer *m_debugRefresh = nullptr;
+    int m_shownRow = -1;
+    int32_t m_lastState = -1;
+    bool m_chartModified = false;
 };
 
 } // namespace ks::app

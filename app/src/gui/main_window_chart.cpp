@@ -32,6 +32,7 @@ bool MainWindow::openChart(const QString &path)
     if (!m_chart) {
         m_chart = editor;
         m_tabs->addTab(m_chart, tr("Statechart"));
+        connectChartDebugging();
     }
     m_chartPath = path;
     m_tabs->setCurrentWidget(m_chart);

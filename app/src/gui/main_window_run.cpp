@@ -95,6 +95,10 @@ void MainWindow::buildAndRun()
         m_warn(tr("Build & Run"), tr("Open a controller or create one from the template first (File menu)."));
         return;
     }
+    if (debugShouldContinue()) {   // F5 while stopped: Continue
+        debugContinue();
+        return;
+    }
     if (chartTabIsCurrent()) {
         buildAndRunChart();
         return;

@@ -8,6 +8,7 @@
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ks::app {
@@ -82,8 +83,11 @@ bool RunController::startWorker(const ks::sim::WorldDef &world, const ks::sim::S
 {
     m_runner.reset();
     m_rows.clear();
+    m_rowVariables.clear();
+    m_variableNames.clear();
     emit rowsCleared();
-    m_requested = 0;
+    m_inputs.clear();
+    m_replayMismatches = 0;
     m_tickDebt = 0;
     m_stepsPending = 0;
     for (bool &b : m_buttons)
@@ -99,24 +103,35 @@ bool RunController::startWorker(const ks::sim::WorldDef &world, const ks::sim::S
         setPhase(Phase::Ended);
         return false;
     }
-    ks::sim::RunSpec spec;
-    spec.worldPath = worldPath.toStdString();
-    spec.config = config;
-    spec.duration_s = kRunLength_s;
-    m_runner = std::make_unique<ks::sim::InteractiveRun>(m_build, spec);
+    m_spec = {};
+    m_spec.worldPath = worldPath.toStdString();
+    m_spec.config = config;
+    m_spec.duration_s = kRunLength_s;
     std::string startError;
-    if (!m_runner->start(&startError)) {
+    if (!launchWorker(&startError)) {
         emit runEvent(tr("Could not start the simulation worker: %1")
                           .arg(QString::fromStdString(startError)),
                       true);
-        m_runner.reset();
         setPhase(Phase::Ended);
         return false;
     }
-    m_lastFrame_s = m_clock.elapsed() / 1000.0;
     m_rtfWallStart_s = m_lastFrame_s;
     m_rtfSimStart_s = 0.0;
     m_rtf = 0.0;
+    return true;
+}
+
+bool RunController::launchWorker(std::string *error)
+{
+    m_runner = std::make_unique<ks::sim::InteractiveRun>(m_build, m_spec);
+    m_requested = 0;
+    m_received = 0;
+    m_nextInput = 0;
+    if (!m_runner->start(error)) {
+        m_runner.reset();
+        return false;
+    }
+    m_lastFrame_s = m_clock.elapsed() / 1000.0;
     m_frame->start();
     return true;
 }
@@ -176,8 +191,19 @@ void RunController::setButton(int button, bool down)
     if (button < 0 || button > 2)
         return;
     m_buttons[button] = down;
-    if (m_runner && !m_runner->ended())
+    if (!m_runner || m_runner->ended())
+        return;
+    // Logged with the tick it applies before (commands reach the worker in order), so a replay
+    // presses at the same point; inputs kept from before a rewind stay ahead of it.
+    ks::sim::debug::InputEvent input{static_cast<uint32_t>(m_requested), button, down};
+    const auto at = std::upper_bound(m_inputs.begin(), m_inputs.end(), input,
+                                     [](const auto &a, const auto &b) { return a.tick < b.tick; });
+    const bool sendNow = static_cast<size_t>(at - m_inputs.begin()) == m_nextInput;
+    m_inputs.insert(at, input);
+    if (sendNow) {
         m_runner->setButton(button, down);
+        ++m_nextInput;
+    }
 }
 
 bool RunController::buttonDown(int button) const
@@ -203,7 +229,7 @@ void RunController::onFrame()
             m_tickDebt -= whole;
             ask = static_cast<uint32_t>(whole);
         } else {
-            const uint64_t inFlight = m_requested - m_rows.size();
+            const uint64_t inFlight = m_requested - m_received;
             if (inFlight < kMaxSpeedAhead / 2)
                 ask = static_cast<uint32_t>(kMaxSpeedAhead - inFlight);
         }
@@ -211,8 +237,9 @@ void RunController::onFrame()
         ask = static_cast<uint32_t>(m_stepsPending);
         m_stepsPending = 0;
     }
-    m_requested += ask;
-    collect(m_runner->advance(ask));
+    collect(request(ask));
+    if (!m_runner)
+        return;
     for (const auto &line : m_runner->takeConsole())
         emit consoleLine(line.t_s, QString::fromStdString(line.text));
     checkEnded();
@@ -231,8 +258,102 @@ void RunController::collect(std::vector<ks::sim::TraceRow> rows)
 {
     if (rows.empty())
         return;
-    m_rows.insert(m_rows.end(), rows.begin(), rows.end());
-    emit rowsAppended();
+    const size_t before = m_rows.size();
+    const bool wasResyncing = resyncing();
+    bool hit = false;
+    for (const auto &row : rows) {
+        ++m_received;
+        if (row.tick < m_rows.size()) {
+            // A fresh worker replaying ticks already shown: it must produce the same rows.
+            const auto &old = m_rows[row.tick];
+            if (old.pose.x_m != row.pose.x_m || old.pose.y_m != row.pose.y_m ||
+                old.pose.yaw_rad != row.pose.yaw_rad || old.netDistance != row.netDistance ||
+                old.netAngle != row.netAngle || old.leftCmd_mm_s != row.leftCmd_mm_s ||
+                old.rightCmd_mm_s != row.rightCmd_mm_s || old.state != row.state)
+                ++m_replayMismatches;
+            continue;
+        }
+        m_rows.push_back(row);
+        if (m_breakCheck && m_breakCheck(m_rows.size() > 1 ? &m_rows[m_rows.size() - 2] : nullptr,
+                                         m_rows.back())) {
+            hit = true;
+            break;
+        }
+    }
+    if (m_rows.size() > before)
+        emit rowsAppended();
+    if (wasResyncing && !resyncing())
+        emit resynced();
+    if (!hit)
+        return;
+    const uint32_t tick = m_rows.back().tick;
+    m_stepsPending = 0;
+    if (m_phase == Phase::Running)
+        setPhase(Phase::Paused);
+    // The worker ran ahead of the hit: replay a fresh one up to it, so Step and Continue go on
+    // from exactly this tick.
+    if (m_requested > m_rows.size())
+        replayThrough(tick);
+    emit breakHit(tick);
+}
+
+std::vector<ks::sim::TraceRow> RunController::request(uint32_t ticks)
+{
+    std::vector<ks::sim::TraceRow> out;
+    if (!m_runner)
+        return out;
+    for (;;) {
+        // Inputs due before the next tick go first, as they did when they were logged.
+        while (m_nextInput < m_inputs.size() && m_inputs[m_nextInput].tick <= m_requested) {
+            m_runner->setButton(m_inputs[m_nextInput].button, m_inputs[m_nextInput].down);
+            ++m_nextInput;
+        }
+        if (ticks == 0)
+            break;
+        uint64_t chunk = ticks;
+        if (m_nextInput < m_inputs.size())
+            chunk = std::min<uint64_t>(chunk, m_inputs[m_nextInput].tick - m_requested);
+        auto rows = m_runner->advance(static_cast<uint32_t>(chunk));
+        out.insert(out.end(), rows.begin(), rows.end());
+        m_requested += chunk;
+        ticks -= static_cast<uint32_t>(chunk);
+    }
+    auto rows = m_runner->poll();
+    out.insert(out.end(), rows.begin(), rows.end());
+    return out;
+}
+
+void RunController::replayThrough(uint32_t tick)
+{
+    std::string error;
+    if (!launchWorker(&error)) {
+        emit runEvent(tr("Could not restart the simulation worker: %1").arg(QString::fromStdString(error)),
+                      true);
+        setPhase(Phase::Ended);
+        return;
+    }
+    // All commands go out at once; the rows come back over the next frames (resyncing()).
+    collect(request(tick + 1));
+}
+
+bool RunController::rewindTo(uint32_t tick, bool runOn)
+{
+    if (!m_build.ok || tick >= m_rows.size() || m_phase == Phase::Building)
+        return false;
+    m_frame->stop();
+    m_runner.reset();
+    m_rows.resize(tick + 1);
+    if (m_rowVariables.size() > m_rows.size())
+        m_rowVariables.resize(m_rows.size());
+    m_stepsPending = 0;
+    m_tickDebt = 0;
+    emit rowsTruncated(m_rows.size());
+    setPhase(Phase::Paused);
+    replayThrough(tick);
+    if (m_phase == Phase::Paused && runOn)
+        resume();
+    emit runEvent(tr("Rewound to t = %1 s (tick %2)").arg(m_rows.back().t_s, 0, 'f', 2).arg(tick), false);
+    return true;
 }
 
 void RunController::checkEnded()

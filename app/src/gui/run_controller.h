@@ -1,6 +1,7 @@
 // run_controller.h - builds the controller off the GUI thread and paces an InteractiveRun worker in real time.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include <QString>
 #include <QTemporaryDir>
 
+#include "ks/sim/debug/recording.h"
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/world.h"
 
@@ -57,6 +59,34 @@ public:
     /** Frame period of the pacing timer, ms (60 Hz by default). */
     void setFramePeriod(int ms);
 
+    // ---- debugging ----
+    /**
+     * Asked for every new row (prev = the row before it, nullptr on tick 0); returning true stops
+     * the run after that row, exactly: later rows the worker already produced are dropped and a
+     * fresh worker replays the inputs through that tick (resyncing()).
+     */
+    using BreakCheck = std::function<bool(const ks::sim::TraceRow *prev, const ks::sim::TraceRow &row)>;
+    void setBreakCheck(BreakCheck check) { m_breakCheck = std::move(check); }
+    /** The run's input log: every button change with the tick it applies before (replays use it). */
+    const std::vector<ks::sim::debug::InputEvent> &inputs() const { return m_inputs; }
+    /**
+     * Rewinds to just after row `tick`: rows after it are dropped, a fresh worker replays the
+     * recorded inputs through it (later recorded inputs replay at their ticks when the run goes
+     * on, so unchanged code reproduces the original rows). Runs on when `runOn`, else paused.
+     * False when there is no such row or no build.
+     */
+    bool rewindTo(uint32_t tick, bool runOn);
+    /** True while a fresh worker replays ticks that are already in rows(). */
+    bool resyncing() const { return m_runner && m_received < m_rows.size(); }
+    /** Replayed ticks that differed from the recorded row (0 = the replay was deterministic). */
+    uint64_t replayMismatches() const { return m_replayMismatches; }
+    /** Names of the controller variables reported with the rows (empty until the worker reports them). */
+    const std::vector<std::string> &variableNames() const { return m_variableNames; }
+    /** Variable values after row i (parallel to rows(); empty when not reported). */
+    const std::vector<std::vector<double>> &rowVariables() const { return m_rowVariables; }
+    /** The spec of the current run's worker (world file, config, seed). */
+    const ks::sim::RunSpec &runSpec() const { return m_spec; }
+
 signals:
     void phaseChanged(ks::app::RunController::Phase phase);
     /** Compilation ended; lastBuild() has the diagnostics and the compiler output. */
@@ -74,6 +104,13 @@ signals:
     void consoleLine(double t_s, const QString &text);
     /** A run event for the console ("started", "paused", "abnormal termination ..."). */
     void runEvent(const QString &text, bool error);
+    // ---- debugging ----
+    /** The break check held on row `tick`; the run is paused there. */
+    void breakHit(uint32_t tick);
+    /** rows() was cut back to `size` rows (a rewind); views showing later rows must drop them. */
+    void rowsTruncated(size_t size);
+    /** A fresh worker has caught up with rows() after a stop or a rewind. */
+    void resynced();
 
 private:
     void setPhase(Phase phase);
@@ -82,6 +119,10 @@ private:
     void onFrame();
     void collect(std::vector<ks::sim::TraceRow> rows);
     void checkEnded();
+    // ---- debugging ----
+    bool launchWorker(std::string *error);
+    std::vector<ks::sim::TraceRow> request(uint32_t ticks);
+    void replayThrough(uint32_t tick);
 
     Phase m_phase = Phase::Idle;
     double m_speed = 1.0;
@@ -104,6 +145,15 @@ private:
     double m_rtfWallStart_s = 0.0;
     double m_rtfSimStart_s = 0.0;
     double m_rtf = 0.0;
+    // ---- debugging ----
+    BreakCheck m_breakCheck;
+    ks::sim::RunSpec m_spec;
+    std::vector<ks::sim::debug::InputEvent> m_inputs;
+    size_t m_nextInput = 0;        ///< first input of m_inputs not yet sent to this worker
+    uint64_t m_received = 0;       ///< rows received from this worker (replayed ones included)
+    uint64_t m_replayMismatches = 0;
+    std::vector<std::string> m_variableNames;
+    std::vector<std::vector<double>> m_rowVariables;
 };
 
 } // namespace ks::app

@@ -20,6 +20,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMimeData>
 #include <QPainter>
 #include <QPlainTextEdit>
@@ -30,6 +31,7 @@
 #include <QSvgGenerator>
 #include <QTableWidget>
 #include <QTextBlock>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -284,6 +286,20 @@ void ChartEditor::buildUi()
 
     auto *centre = new QSplitter(Qt::Vertical, split);
     m_view = new ChartView(m_scene, centre);
+    m_view->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(m_view, &QWidget::customContextMenuRequested, this, [this](const QPoint &pos) {
+        const QString id = m_scene->elementAt(m_view->mapToScene(pos));
+        const Chart &c = m_doc->chart();
+        const Node *n = c.node(id);
+        if (id.isEmpty() || (n && n->kind != NodeKind::State))
+            return;
+        QMenu menu(this);
+        const bool on = m_scene->breakpointMarks().contains(id);
+        const QString what = n ? tr("entering %1").arg(n->name) : tr("this transition");
+        menu.addAction(on ? tr("Remove breakpoint on %1").arg(what) : tr("Break on %1").arg(what), this,
+                       [this, id] { emit breakpointToggleRequested(id); });
+        menu.exec(m_view->viewport()->mapToGlobal(pos));
+    });
     m_view->setObjectName(QStringLiteral("chartView"));
     centre->addWidget(m_view);
     m_diagList = new QListWidget(centre);
@@ -507,6 +523,27 @@ bool ChartEditor::exportImage(const QString &path, QString *error)
 void ChartEditor::setActiveState(const QString &id)
 {
     m_scene->setActiveState(id);
+}
+
+QString ChartEditor::activeState() const { return m_scene->activeState(); }
+QString ChartEditor::flashedTransition() const { return m_scene->flashedTransition(); }
+
+void ChartEditor::flashTransition(const QString &id, int duration_ms)
+{
+    if (!m_flashTimer) {
+        m_flashTimer = new QTimer(this);
+        m_flashTimer->setSingleShot(true);
+        connect(m_flashTimer, &QTimer::timeout, this, [this] { m_scene->setFlashedTransition({}); });
+    }
+    m_flashTimer->stop();
+    m_scene->setFlashedTransition(id);
+    if (!id.isEmpty() && duration_ms > 0)
+        m_flashTimer->start(duration_ms);
+}
+
+void ChartEditor::setBreakpointMarks(const QSet<QString> &ids)
+{
+    m_scene->setBreakpointMarks(ids);
 }
 
 void ChartEditor::selectElement(const QString &id)

@@ -4,6 +4,7 @@
 #include "ks/codegen/codegen.h"
 #include "ks/editor/chart_document.h"
 
+#include <QSet>
 #include <QWidget>
 
 class QGraphicsView;
@@ -14,6 +15,7 @@ class QStackedWidget;
 class QTableWidget;
 class QSpinBox;
 class QActionGroup;
+class QTimer;
 
 namespace ks::editor {
 
@@ -40,6 +42,9 @@ public:
     ChartScene *scene() const { return m_scene; }
     QGraphicsView *view() const;
     QStringList selectedIds() const;
+    /** The highlighted active state and the flashing transition (debugger), empty if none. */
+    QString activeState() const;
+    QString flashedTransition() const;
     /** The C generated from the current chart (ok == false while the chart has errors). */
     const codegen::GeneratedCode &generatedCode() const { return m_code; }
     /** Exports the diagram as .png or .svg (by extension). */
@@ -52,6 +57,13 @@ public:
 public slots:
     /** Highlights the active state while simulating (empty = none). */
     void setActiveState(const QString &id);
+    /**
+     * Highlights the transition that just fired for `duration_ms` (debugger); empty clears. The
+     * highlight stays while the run is stopped when duration_ms is 0.
+     */
+    void flashTransition(const QString &id, int duration_ms = 700);
+    /** States and transitions with a debugger breakpoint (drawn with a marker dot). */
+    void setBreakpointMarks(const QSet<QString> &ids);
     /** Selects one element (e.g. from a click in the C code). */
     void selectElement(const QString &id);
     /** Selects the element generated at a line of the C code. */
@@ -72,6 +84,8 @@ signals:
     void generatedLinesSelected(const QVector<int> &lines);
     void generatedCodeChanged();
     void modificationChanged(bool modified);
+    /** "Toggle breakpoint" on a state or transition (diagram context menu). */
+    void breakpointToggleRequested(const QString &id);
 
 private:
     void buildUi();
@@ -97,6 +111,7 @@ private:
     QSpinBox *m_after = nullptr, *m_priority = nullptr;
     QTableWidget *m_vars = nullptr;
     bool m_refreshing = false;
+    QTimer *m_flashTimer = nullptr;
     codegen::GeneratedCode m_code;
     ChartDiagnostics m_diagnostics, m_compileDiagnostics;
 };

@@ -17,6 +17,8 @@ const QColor kSelect(30, 120, 220);
 const QColor kActive(60, 170, 90);
 const QColor kError(210, 50, 50);
 const QColor kWarning(220, 140, 20);
+const QColor kBreak(180, 0, 120);
+const QColor kFlash(240, 150, 0);
 constexpr int kNodeType = QGraphicsItem::UserType + 1;
 constexpr int kEdgeType = QGraphicsItem::UserType + 2;
 
@@ -25,7 +27,7 @@ class NodeItem : public QGraphicsItem {
 public:
     QString id, title, body;
     NodeKind kind = NodeKind::State;
-    bool composite = false, selected = false, active = false;
+    bool composite = false, selected = false, active = false, breakpoint = false;
     int mark = 0; // 0 none, 1 warning, 2 error
     QRectF rect;
 
@@ -100,6 +102,11 @@ public:
             p->setBrush(kSelect);
             p->drawRect(QRectF(rect.bottomRight() - QPointF(7, 7), QSizeF(7, 7)));
         }
+        if (breakpoint) { // debugger breakpoint: a dot on the left edge of the title
+            p->setPen(QPen(Qt::white, 1.5));
+            p->setBrush(kBreak);
+            p->drawEllipse(QRectF(rect.left() - 7, rect.top() + 5, 14, 14));
+        }
     }
 };
 
@@ -108,7 +115,7 @@ class EdgeItem : public QGraphicsItem {
 public:
     QString id, label;
     int priority = 1;
-    bool showPriority = true, selected = false;
+    bool showPriority = true, selected = false, flash = false, breakpoint = false;
     int mark = 0;
     QPainterPath path;
     QPolygonF arrow;
@@ -137,8 +144,8 @@ public:
     void paint(QPainter *p, const QStyleOptionGraphicsItem *, QWidget *) override
     {
         p->setRenderHint(QPainter::Antialiasing);
-        const QColor c = selected ? kSelect : mark == 2 ? kError : mark == 1 ? kWarning : kInk;
-        p->setPen(QPen(c, selected ? 2.2 : 1.3));
+        const QColor c = selected ? kSelect : flash ? kFlash : mark == 2 ? kError : mark == 1 ? kWarning : kInk;
+        p->setPen(QPen(c, selected ? 2.2 : flash ? 3.5 : 1.3));
         p->setBrush(Qt::NoBrush);
         p->drawPath(path);
         p->setBrush(c);
@@ -160,6 +167,12 @@ public:
             p->setBrush(Qt::white);
             p->drawEllipse(b);
             p->drawText(b, Qt::AlignCenter, QString::number(priority));
+        }
+        if (breakpoint) {
+            const QRectF r = labelRect();
+            p->setPen(QPen(Qt::white, 1.5));
+            p->setBrush(kBreak);
+            p->drawEllipse(QRectF(r.left() - 14, r.center().y() - 6, 12, 12));
         }
     }
 };
@@ -235,6 +248,22 @@ void ChartScene::setActiveState(const QString &id)
     rebuild();
 }
 
+void ChartScene::setFlashedTransition(const QString &id)
+{
+    if (id == m_flash)
+        return;
+    m_flash = id;
+    rebuild();
+}
+
+void ChartScene::setBreakpointMarks(const QSet<QString> &ids)
+{
+    if (ids == m_breakMarks)
+        return;
+    m_breakMarks = ids;
+    rebuild();
+}
+
 void ChartScene::setDiagnostics(const ChartDiagnostics &d)
 {
     m_marks.clear();
@@ -283,6 +312,7 @@ void ChartScene::rebuild()
         it->selected = m_selection.contains(n.id);
         it->active = n.id == m_active || (!m_active.isEmpty() && c.ancestors(m_active).contains(n.id));
         it->mark = m_marks.contains(n.id) ? (m_markIsError.value(n.id) ? 2 : 1) : 0;
+        it->breakpoint = m_breakMarks.contains(n.id);
         it->setZValue(c.ancestors(n.id).size() * 2 + (n.kind == NodeKind::State ? 0 : 1));
         if (it->mark)
             it->setToolTip(m_marks.value(n.id).join(QLatin1Char('\n')));
@@ -302,6 +332,8 @@ void ChartScene::rebuild()
         e->showPriority = s->kind == NodeKind::State;
         e->selected = m_selection.contains(t.id);
         e->mark = m_marks.contains(t.id) ? (m_markIsError.value(t.id) ? 2 : 1) : 0;
+        e->flash = t.id == m_flash;
+        e->breakpoint = m_breakMarks.contains(t.id);
         QStringList parts;
         if (t.after_ms > 0)
             parts << QStringLiteral("after(%1 ms)").arg(t.after_ms);

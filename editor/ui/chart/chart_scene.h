@@ -6,6 +6,7 @@
 
 #include <QGraphicsScene>
 #include <QPointer>
+#include <QSet>
 
 class QGraphicsLineItem;
 class QGraphicsRectItem;
@@ -38,6 +39,14 @@ public:
     void setSelectedIds(const QStringList &ids);
     /** Highlights the active state (debugger); empty clears. */
     void setActiveState(const QString &id);
+    /** The highlighted active state, empty if none. */
+    QString activeState() const { return m_active; }
+    /** Draws a transition highlighted (the one that just fired); empty clears. */
+    void setFlashedTransition(const QString &id);
+    QString flashedTransition() const { return m_flash; }
+    /** Elements (states, transitions) that carry a breakpoint: drawn with a marker dot. */
+    void setBreakpointMarks(const QSet<QString> &ids);
+    QSet<QString> breakpointMarks() const { return m_breakMarks; }
     /** Marks elements with findings (validation, compiler). */
     void setDiagnostics(const ChartDiagnostics &d);
     /** Scene position of an element's centre (node) or label (transition). */
@@ -75,6 +84,8 @@ private:
     ChartTool m_tool = ChartTool::Select;
     QStringList m_selection;
     QString m_active;
+    QString m_flash;
+    QSet<QString> m_breakMarks;
     QMap<QString, QStringList> m_marks; // id -> messages
     QMap<QString, bool> m_markIsError;
     bool m_showGrid = true;

@@ -48,8 +48,16 @@ CodeEditor::CodeEditor(QWidget *parent) : QsciScintilla(parent)
     setMarkerForegroundColor(QColor(120, 80, 0), m_warningMarker);
     m_breakpointMarker = markerDefine(QsciScintilla::RightArrow);
     setMarkerBackgroundColor(QColor(180, 0, 120), m_breakpointMarker);
+    m_debugMarker = markerDefine(QsciScintilla::Rectangle);
+    setMarkerBackgroundColor(QColor(180, 0, 120), m_debugMarker);
+    setMarkerForegroundColor(QColor(255, 255, 255), m_debugMarker);
+    m_executionMarker = markerDefine(QsciScintilla::RightTriangle);
+    setMarkerBackgroundColor(QColor(240, 170, 0), m_executionMarker);
+    m_executionBackground = markerDefine(QsciScintilla::Background);
+    setMarkerBackgroundColor(QColor(255, 243, 200), m_executionBackground);
     setMarginMarkerMask(kMarkerMargin, (1 << m_errorMarker) | (1 << m_warningMarker) |
-                                           (1 << m_breakpointMarker));
+                                           (1 << m_breakpointMarker) | (1 << m_debugMarker) |
+                                           (1 << m_executionMarker));
     m_errorIndicator = indicatorDefine(QsciScintilla::SquiggleIndicator);
     setIndicatorForegroundColor(QColor(220, 40, 40), m_errorIndicator);
     m_warningIndicator = indicatorDefine(QsciScintilla::SquiggleIndicator);
@@ -127,6 +135,27 @@ int CodeEditor::currentLine() const
     int line = 0, index = 0;
     getCursorPosition(&line, &index);
     return line + 1;
+}
+
+void CodeEditor::setDebugMarkLines(const QSet<int> &lines)
+{
+    markerDeleteAll(m_debugMarker);
+    m_debugMarks = lines;
+    for (int line : lines)
+        if (line >= 1 && line <= this->lines())
+            markerAdd(line - 1, m_debugMarker);
+}
+
+void CodeEditor::setExecutionLine(int line)
+{
+    markerDeleteAll(m_executionMarker);
+    markerDeleteAll(m_executionBackground);
+    m_executionLine = line >= 1 && line <= lines() ? line : 0;
+    if (!m_executionLine)
+        return;
+    markerAdd(m_executionLine - 1, m_executionMarker);
+    markerAdd(m_executionLine - 1, m_executionBackground);
+    ensureLineVisible(m_executionLine - 1);
 }
 
 void CodeEditor::toggleBreakpoint(int line)

@@ -46,6 +46,13 @@ public:
     QSet<int> breakpoints() const { return m_breakpoints; }
     void toggleBreakpoint(int line);
 
+    /** Lines (1-based) of the debugger's state/condition breakpoints (a diamond in the margin). */
+    void setDebugMarkLines(const QSet<int> &lines);
+    QSet<int> debugMarkLines() const { return m_debugMarks; }
+    /** Marks the line the debugger stopped at (arrow + highlight) and scrolls to it; 0 clears. */
+    void setExecutionLine(int line);
+    int executionLine() const { return m_executionLine; }
+
 signals:
     void breakpointToggled(int line, bool enabled);
 
@@ -60,6 +67,11 @@ private:
     int m_errorMarker = -1;
     int m_warningMarker = -1;
     int m_breakpointMarker = -1;
+    int m_debugMarker = -1;
+    int m_executionMarker = -1;
+    int m_executionBackground = -1;
+    QSet<int> m_debugMarks;
+    int m_executionLine = 0;
     int m_errorIndicator = -1;
     int m_warningIndicator = -1;
 };
