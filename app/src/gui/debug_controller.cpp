@@ -580,6 +580,17 @@ WhyNotView DebugController::whyNot(size_t rowIndex) const
             line.guard = (line.guard.isEmpty() ? QString() : line.guard + QStringLiteral("  ")) +
                          QStringLiteral("after(%1 ms)").arg(t->after_ms);
         }
+        // A guard reading a chart variable the worker does not report cannot be judged.
+        QStringList unknown;
+        if (m_run->rowVariables().size() <= rowIndex)
+            for (const auto &b : entry.bindings)
+                for (const auto &v : m_chart->variables)
+                    if (!v.isConstant && v.name.toStdString() == b.name)
+                        unknown << v.name;
+        if (!unknown.isEmpty() && line.verdict.isEmpty()) {
+            holds = false;
+            line.verdict = tr("unknown: %1 not reported by the worker").arg(unknown.join(QStringLiteral(", ")));
+        }
         if (line.verdict.isEmpty()) {
             if (entry.verdict == dbg::GuardVerdict::Invalid || entry.verdict == dbg::GuardVerdict::Fault)
                 line.verdict = QString::fromStdString(entry.error);
@@ -605,8 +616,8 @@ WhyNotView DebugController::whyNot(size_t rowIndex) const
                                                              [](const auto &v) { return !v.isConstant; }))
         view.note = tr("Guards evaluated on the values of t = %1 s (tick %2).").arg(row.t_s, 0, 'f', 2).arg(row.tick);
     else
-        view.note = tr("Guards evaluated on t = %1 s (tick %2); chart variables are not reported by this "
-                       "worker and read 0.").arg(row.t_s, 0, 'f', 2).arg(row.tick);
+        view.note = tr("Guards evaluated on t = %1 s (tick %2); this worker does not report chart variables, "
+                       "so guards that read them are unknown.").arg(row.t_s, 0, 'f', 2).arg(row.tick);
     return view;
 }
 

@@ -1,6 +1,7 @@
 // gui_main.cpp - runGui(): QApplication, the main window, and scripted options for demos, tests and benches.
 #include "cli.h"
 
+#include "gui/debug_controller.h"
 #include "gui/main_window.h"
 #include "gui/run_controller.h"
 #include "gui/sim_view.h"
@@ -98,8 +99,14 @@ int runGui(int argc, char **argv)
                                  QApplication::translate("main", "Print frames per second and CPU use over S seconds of running."), "S");
     const QCommandLineOption fresh(QStringLiteral("no-session"),
                                    QApplication::translate("main", "Do not restore or store the window layout and last workspace."));
+    // ---- debugging ----
+    const QCommandLineOption chartOpt(QStringLiteral("chart"),
+                                      QApplication::translate("main", "Open the template statechart in the workspace and run it."));
+    const QCommandLineOption breakOpt(QStringLiteral("break"),
+                                      QApplication::translate("main", "Add a condition breakpoint; --screenshot is then taken when the run stops there."),
+                                      "EXPR");
     for (const auto &o : {open, newWs, world, run, play, speed, follow, zoom, profile, probe, probeAt, shot, editWorld, quitAfter, firstFrame,
-                          fps, fresh})
+                          fps, fresh, chartOpt, breakOpt})
         parser.addOption(o);
     parser.process(app);
 
@@ -122,6 +129,15 @@ int runGui(int argc, char **argv)
     }
     if (parser.isSet(world))
         window.selectWorld(parser.value(world));
+    if (parser.isSet(chartOpt))
+        window.newChartFromTemplate();
+    if (parser.isSet(breakOpt)) {
+        QString error;
+        if (!window.debugController()->addCondition(parser.value(breakOpt), &error)) {
+            std::fprintf(stderr, "kobuki-studio: --break %s: %s\n", qPrintable(parser.value(breakOpt)), qPrintable(error));
+            return kExitUsage;
+        }
+    }
     if (parser.isSet(profile) && !window.selectProfile(parser.value(profile))) {
         std::fprintf(stderr, "kobuki-studio: unknown profile '%s' (robot or cybersim)\n", qPrintable(parser.value(profile)));
         return kExitUsage;
@@ -158,6 +174,9 @@ int runGui(int argc, char **argv)
     if (!shotPath.isEmpty() && !parser.isSet(run))
         QTimer::singleShot(static_cast<int>(parser.value(probeAt).toDouble() * 1000), &window, grabWindow);
     RunController *runner = window.runController();
+    if (parser.isSet(breakOpt) && !shotPath.isEmpty())
+        QObject::connect(window.debugController(), &DebugController::stopped, &window,
+                         [&window, grabWindow] { QTimer::singleShot(800, &window, grabWindow); });
     QObject::connect(runner, &RunController::buildFinished, &window, [&window, grabWindow](bool ok) {
         if (!ok)
             QTimer::singleShot(500, &window, grabWindow);
@@ -174,7 +193,7 @@ int runGui(int argc, char **argv)
                 QTimer::singleShot(at, &window, [runner] { runner->setButton(0, true); });
                 QTimer::singleShot(at + 300, &window, [runner] { runner->setButton(0, false); });
             }
-            if (parser.isSet(probe) || parser.isSet(shot)) {
+            if (parser.isSet(probe) || (parser.isSet(shot) && !parser.isSet(breakOpt))) {
                 const QString path = parser.value(probe);
                 // Pause first so the robot stands still for the screenshot taken after the probe.
                 QTimer::singleShot(static_cast<int>(parser.value(probeAt).toDouble() * 1000), &window,

@@ -53,9 +53,9 @@ TimelineWidget::TimelineWidget(QWidget *parent) : QWidget(parent)
     m_signals = {
         {tr("netAngle"), [](const TraceRow &r) { return double(r.netAngle); }, true},
         {tr("netDistance"), [](const TraceRow &r) { return double(r.netDistance); }, false},
-        {tr("left wheel command"), [](const TraceRow &r) { return double(r.leftCmd_mm_s); }, true},
-        {tr("right wheel command"), [](const TraceRow &r) { return double(r.rightCmd_mm_s); }, false},
-        {tr("forward speed"), [](const TraceRow &r) { return r.forwardSpeed_m_s; }, false},
+        {tr("left cmd"), [](const TraceRow &r) { return double(r.leftCmd_mm_s); }, true},
+        {tr("right cmd"), [](const TraceRow &r) { return double(r.rightCmd_mm_s); }, false},
+        {tr("speed m/s"), [](const TraceRow &r) { return r.forwardSpeed_m_s; }, false},
     };
 }
 
