@@ -11,13 +11,19 @@ namespace fs = std::filesystem;
 
 namespace ks::app {
 
-bool controllerSourceFor(const std::string &path, KsProfile profile, std::string *cPath,
-                         std::string *error)
+ControllerSource::~ControllerSource()
 {
-    if (!ks::codegen::isChartPath(path)) {
-        *cPath = path;
-        return true;
+    if (!m_tempDir.empty()) {
+        std::error_code ec;
+        fs::remove_all(m_tempDir, ec);
     }
+}
+
+bool ControllerSource::prepare(const std::string &path, KsProfile profile, std::string *error)
+{
+    m_cPath = path;
+    if (!ks::codegen::isChartPath(path))
+        return true;
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
         *error = path + ": error: no such statechart file";
@@ -28,11 +34,12 @@ bool controllerSourceFor(const std::string &path, KsProfile profile, std::string
         *error = path + ": error: cannot create a temporary folder for the generated C";
         return false;
     }
+    m_tempDir = pattern;
     const std::string out = (fs::path(pattern) / "kobukiNavigationStatechart.c").string();
     const int period = profile == KS_PROFILE_CYBERSIM ? 50 : 80;
     if (!ks::codegen::chartToC(path, out, error, period))
         return false;
-    *cPath = out;
+    m_cPath = out;
     return true;
 }
 

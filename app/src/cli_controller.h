@@ -10,11 +10,27 @@ extern "C" {
 namespace ks::app {
 
 /**
- * If `path` is a statechart (.scxml), generates kobukiNavigationStatechart.c from it into a fresh
- * temporary folder (timers use the profile's control period) and sets *cPath to it; otherwise sets
- * *cPath = path. Returns false with *error ("chart.scxml:12: error: ...") when generation fails.
+ * A controller argument as the compiler takes it. For a statechart (.scxml) prepare() generates
+ * kobukiNavigationStatechart.c into a fresh temporary folder (timers use the profile's control
+ * period), removed again when the object goes away; a .c is used as it is.
  */
-bool controllerSourceFor(const std::string &path, KsProfile profile, std::string *cPath,
-                         std::string *error);
+class ControllerSource {
+public:
+    ControllerSource() = default;
+    ~ControllerSource();
+    ControllerSource(const ControllerSource &) = delete;
+    ControllerSource &operator=(const ControllerSource &) = delete;
+
+    /** Returns false with *error ("chart.scxml:12: error: ...") when generation fails. */
+    bool prepare(const std::string &path, KsProfile profile, std::string *error);
+    /** The C file to compile (the generated one for a chart). */
+    const std::string &cPath() const { return m_cPath; }
+    /** True when cPath() was generated from a chart. */
+    bool generated() const { return !m_tempDir.empty(); }
+
+private:
+    std::string m_cPath;
+    std::string m_tempDir;
+};
 
 } // namespace ks::app

@@ -122,11 +122,13 @@ int cmdGrade(const Args &args)
             return kExitUsage;
         }
         // A statechart is generated first (robot control period for its timers), then graded.
-        std::string source, chartError;
-        if (!controllerSourceFor(inputs[0], KS_PROFILE_ROBOT, &source, &chartError)) {
+        ControllerSource prepared;
+        std::string chartError;
+        if (!prepared.prepare(inputs[0], KS_PROFILE_ROBOT, &chartError)) {
             std::cerr << chartError << '\n';
             return kExitUsage;
         }
+        const std::string &source = prepared.cPath();
         ks::sim::GradeReport report = ks::sim::gradeSource(source, *suite, opts);
         if (source != inputs[0])
             report.submission = fs::path(inputs[0]).stem().string();

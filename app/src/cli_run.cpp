@@ -225,10 +225,13 @@ int cmdRun(const Args &args)
     if (spec.config.presses.empty() && spec.config.profile == KS_PROFILE_ROBOT && world->presses.empty())
         spec.config.presses.push_back(PressDef{0, 1.0, 0.25});
     std::string error;
-    if (!controllerSourceFor(controller, spec.config.profile, &controller, &error)) {
+    const std::string shownController = controller;   // what the user named (a chart stays a chart)
+    ControllerSource prepared;
+    if (!prepared.prepare(controller, spec.config.profile, &error)) {
         std::cerr << error << '\n';
         return kExitUsage;
     }
+    controller = prepared.cPath();
 
     std::optional<debug::Expr> breakExpr;
     debug::BreakReportOptions breakNames;
@@ -332,7 +335,7 @@ int cmdRun(const Args &args)
         return code;
     }
 
-    std::cout << "kobuki-studio run: " << controller << " on world '" << worldArg << "' (" << profile
+    std::cout << "kobuki-studio run: " << shownController << " on world '" << worldArg << "' (" << profile
               << " profile, seed " << seed << ")\n";
     if (!o.console.empty() || o.droppedConsoleLines) {
         std::cout << "console:\n";
