@@ -14,7 +14,7 @@ function(ks_add_gtest name)
     PROPERTIES ENVIRONMENT "KS_RESOURCES_DIR=${PROJECT_SOURCE_DIR}/resources")
 endfunction()
 
-foreach(dir nav sim grading editor deploy app bench fuzz)
+foreach(dir nav sim grading editor deploy app install bench fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
