@@ -77,7 +77,27 @@ struct RunSpec {
     double watchdog_s = 0.010;       ///< CPU time allowed per controller call
     int maxConsoleLinesPerSecond = 50;  ///< per simulated second; the rest are counted as dropped
     double wallTimeout_s = 0.0;      ///< batch: wall-clock guard, 0 = 5 s + 5 % of duration
+    /**
+     * Controller variables reported with every row (RunOutcome::variables,
+     * InteractiveRun::variableNames): true = the statics listed in `variables`, or when that is
+     * empty every scalar static/global the source declares (int, enum, bool, float, double; the
+     * state variable is not repeated: it is TraceRow::state). At most kMaxRowVariables.
+     */
+    bool reportVariables = true;
+    std::vector<std::string> variables;   ///< names to report; empty = all scalar statics found
+    /**
+     * Interactive runs: prepare the worker for a source-level debugger (GdbSession::attach): the
+     * worker allows ptrace from any process of this user, and neither the CPU watchdog nor the
+     * wall-clock guard ends a worker (it may sit at a breakpoint for minutes).
+     */
+    bool debuggable = false;
 };
+
+/** Most controller variables reported per row. */
+constexpr size_t kMaxRowVariables = 32;
+
+/** Values of the reported controller variables after one tick (index j = variableNames()[j]). */
+using RowVariables = std::vector<double>;
 
 struct RunOutcome {
     RunEnd end = RunEnd::Completed;
@@ -93,6 +113,20 @@ struct RunOutcome {
     double wall_s = 0.0;             ///< wall time of the run (worker start to end)
     /** The inputs of the controller call that failed (sensors, net values, accel; outputs 0). */
     std::optional<TraceRow> faultRow;
+    /** Names of the controller variables reported with each row (RunSpec::reportVariables). */
+    std::vector<std::string> variableNames;
+    /** Batch runs: one entry per row of `rows`, in variableNames order (empty if not reported). */
+    std::vector<RowVariables> variables;
+};
+
+/** What InteractiveRun::swapController did. */
+struct SwapResult {
+    bool ok = false;
+    uint32_t atTick = 0;                  ///< the first tick the new controller runs
+    std::vector<std::string> carried;     ///< statics copied from the old module (same name and size)
+    std::vector<std::string> notCarried;  ///< "name: why" (new variable, size changed, gone)
+    double latency_s = 0.0;               ///< wall time from the call until the worker swapped
+    std::string message;                  ///< error, when !ok
 };
 
 /**
@@ -124,6 +158,37 @@ public:
     std::vector<TraceRow> advance(uint32_t ticks);
     /** Rows produced since the last call, without asking for more. */
     std::vector<TraceRow> poll();
+    /**
+     * advance()/poll() that also return the controller variables after each returned row:
+     * `values` gets one RowVariables per row (parallel to the returned rows). Index j always means
+     * variableNames()[j]; a row's vector may be shorter than variableNames() (names only grow, e.g.
+     * when a swapped-in controller brings a new static) and a variable the current controller
+     * lacks reads NaN.
+     */
+    std::vector<TraceRow> advance(uint32_t ticks, std::vector<RowVariables> *values);
+    std::vector<TraceRow> poll(std::vector<RowVariables> *values);
+    /**
+     * Names of the reported controller variables (RunSpec::reportVariables); complete for every
+     * row returned so far (valid from the first rows on; empty before and for controllers whose
+     * statics cannot be read, e.g. without ELF symbols).
+     */
+    std::vector<std::string> variableNames() const;
+    /** Ticks asked for since start (advance() totals): the tick a setButton() now applies before. */
+    uint64_t ticksRequested() const;
+    /**
+     * Hot swap ("continue from here after editing the code"): at the next tick boundary (after the
+     * ticks already asked for) the worker loads `newBuild`, copies every static of the old
+     * controller into the new one's variable of the same name when the sizes match, and calls the
+     * new controller from then on (the state probe follows it). Blocks until the worker answers
+     * (a few ms plus the pending ticks; at most 10 s). `report` (optional) gets a human-readable
+     * summary ("carried: state, angleAtManeuverStart; not carried: turns (new variable)"),
+     * `result` (optional) the details. False when the run has ended or the module cannot load
+     * (the old controller then keeps running).
+     */
+    bool swapController(const ControllerBuild &newBuild, std::string *report,
+                        SwapResult *result = nullptr);
+    /** Process id of the worker (for GdbSession::attach), -1 before start() or after the end. */
+    int workerPid() const;
     /** Presses (down) or releases a button (0 = B0 Play). */
     void setButton(int button, bool down);
     /** Ticks asked for and not yet produced (a GUI asks for more when this runs low). */
