@@ -14,8 +14,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -320,15 +322,150 @@ void trampoline(const int16_t maxWheelSpeed, const int32_t netDistance, const in
     _exit(2);
 }
 
-/** Appends a row, waiting while the ring is full (interactive callers drain it). */
+// ---- controller modules: the loaded one, its state probe, the reported variables, hot swap ----
+
+struct Module {
+    void *handle = nullptr;
+    uintptr_t base = 0;
+    std::vector<debug::ElfSymbol> symbols;
+    std::optional<debug::StateProbe> probe;
+};
+
+std::vector<std::unique_ptr<Module>> g_modules;   ///< every module loaded (never unloaded); back() runs
+std::vector<std::string> g_columnNames;            ///< = ShmHeader::variableNames
+std::vector<const debug::ProbedVariable *> g_columns;   ///< current module's variable, nullptr = NaN
+
+/** dlopen's `path` as student code (a fault while loading is the controller's, at t = 0). */
+void *loadStudentModule(const char *path)
+{
+    g_hdr->inController.store(kLoadingController, std::memory_order_relaxed);
+    void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    g_hdr->inController.store(0, std::memory_order_relaxed);
+    return handle;
+}
+
+/** Attaches the state probe and reads the module's symbols (both best effort). */
+void attachModule(Module &m, const char *sourcePath, const char *modulePath)
+{
+    std::string error;
+    debug::readElfSymbols(modulePath, &m.symbols, &error);
+    m.base = debug::moduleLoadBase(m.handle, &error);
+    if (sourcePath[0]) {
+        Diagnostics ignored;
+        m.probe = debug::StateProbe::attach(sourcePath, modulePath, m.handle, &ignored);
+    }
+}
+
+/** Maps the value columns onto the current module's variables; new ones are appended. */
+void mapColumns(bool appendNew)
+{
+    ShmHeader *h = g_hdr;
+    if (!h->spec.reportVariables)
+        return;
+    const Module &m = *g_modules.back();
+    auto find = [&](const std::string &name) -> const debug::ProbedVariable * {
+        if (!m.probe)
+            return nullptr;
+        for (const debug::ProbedVariable &v : m.probe->variables())
+            if (v.name == name)
+                return &v;
+        return nullptr;
+    };
+    g_columns.assign(g_columnNames.size(), nullptr);
+    for (size_t j = 0; j < g_columnNames.size(); ++j)
+        g_columns[j] = find(g_columnNames[j]);
+    if (appendNew && m.probe) {
+        for (const debug::ProbedVariable &v : m.probe->variables()) {
+            if (g_columnNames.size() >= kMaxVariables)
+                break;
+            if (std::find(g_columnNames.begin(), g_columnNames.end(), v.name) != g_columnNames.end())
+                continue;
+            std::snprintf(h->variableNames[g_columnNames.size()], kNameBytes, "%s", v.name.c_str());
+            g_columnNames.push_back(v.name);
+            g_columns.push_back(&v);
+        }
+    }
+    h->variableCount.store(uint32_t(g_columnNames.size()), std::memory_order_release);
+}
+
+/** The first module's columns: the requested names, or every scalar static the probe found. */
+void initColumns()
+{
+    ShmHeader *h = g_hdr;
+    const uint32_t n = std::min<uint32_t>(h->spec.requestedCount, kMaxVariables);
+    for (uint32_t j = 0; j < n; ++j) {
+        g_columnNames.emplace_back(h->spec.requested[j], strnlen(h->spec.requested[j], kNameBytes));
+        std::memcpy(h->variableNames[j], h->spec.requested[j], kNameBytes);
+    }
+    mapColumns(n == 0);
+}
+
+/** Appends a row and the controller's variables, waiting while the ring is full (interactive callers drain it). */
 void publishRow(const TraceRow &row)
 {
     ShmHeader *h = g_hdr;
     const uint64_t w = h->rowsWritten.load(std::memory_order_relaxed);
     while (w - h->rowsRead.load(std::memory_order_acquire) >= h->rowCapacity)
         usleep(500);
-    shmRows(h)[w % h->rowCapacity] = row;
+    const uint64_t slot = w % h->rowCapacity;
+    shmRows(h)[slot] = row;
+    ShmValues &values = shmValues(h)[slot];
+    values.count = uint32_t(g_columns.size());
+    for (size_t j = 0; j < g_columns.size(); ++j)
+        values.v[j] = g_columns[j] ? debug::readProbedVariable(*g_columns[j]) : NAN;
     h->rowsWritten.store(w + 1, std::memory_order_release);
+}
+
+/** Hot swap at a tick boundary: load the new module, carry the statics, call it from now on. */
+void swapModule(WorkerDriver &driver, uint32_t seq)
+{
+    ShmHeader *h = g_hdr;
+    std::string report;
+    bool ok = false;
+    const std::string path(h->swapModulePath, strnlen(h->swapModulePath, kPathBytes));
+    const std::string source(h->swapSourcePath, strnlen(h->swapSourcePath, kPathBytes));
+    std::string loadPath = path;
+    // The same file again (e.g. the identical build) would share the loaded module's statics:
+    // load a copy beside it instead, so every module has its own (and gdb can still read it).
+    if (void *already = dlopen(path.c_str(), RTLD_NOW | RTLD_NOLOAD)) {
+        dlclose(already);
+        loadPath = path + ".swap" + std::to_string(seq) + ".so";
+        std::error_code ec;
+        std::filesystem::copy_file(path, loadPath, std::filesystem::copy_options::overwrite_existing, ec);
+        if (ec)
+            report = "error cannot copy " + path + ": " + ec.message() + "\n";
+    }
+    auto m = std::make_unique<Module>();
+    KsControllerFn fn = nullptr;
+    if (report.empty()) {
+        m->handle = loadStudentModule(loadPath.c_str());
+        if (!m->handle)
+            report = std::string("error cannot load the new controller: ") + dlerror() + "\n";
+        else if (!(fn = reinterpret_cast<KsControllerFn>(dlsym(m->handle, "KobukiNavigationStatechart"))))
+            report = "error the new controller module has no function KobukiNavigationStatechart\n";
+    }
+    if (fn) {
+        attachModule(*m, source.c_str(), loadPath.c_str());
+        const Module &old = *g_modules.back();
+        const debug::CarryReport carry = debug::carryStatics(old.symbols, old.base, m->symbols, m->base);
+        for (const std::string &name : carry.carried)
+            report += "carried " + name + "\n";
+        for (const std::string &why : carry.notCarried)
+            report += "kept " + why + "\n";
+        g_student = fn;
+        g_modules.push_back(std::move(m));
+        const Module &now = *g_modules.back();
+        if (now.probe)
+            driver.setStateProbe(&debug::StateProbe::readThunk, const_cast<debug::StateProbe *>(&*now.probe));
+        else
+            driver.setStateProbe(nullptr, nullptr);
+        mapColumns(h->spec.requestedCount == 0);
+        ok = true;
+    }
+    std::snprintf(h->swapReport, kSwapReportBytes, "%s", report.c_str());
+    h->swapOk = ok ? 1 : 0;
+    h->swapTick = driver.tickCount();
+    h->swapDone.store(seq, std::memory_order_release);
 }
 
 /** One tick; false when the run must end (a fatal loop fault). */
@@ -388,6 +525,9 @@ bool step(WorkerDriver &driver)
             break;
         case CommandKind::Quit:
             finish(EndReason::Quit);
+        case CommandKind::Swap:
+            swapModule(driver, cmd.ticks);
+            break;
         }
     }
 }
@@ -426,10 +566,12 @@ int main(int argc, char **argv)
     captureConsole();
     installFaultHandlers();
 
+    // A debugger (GdbSession) may attach: allow it without an ancestor relation (Yama).
+    if (g_hdr->spec.debuggable)
+        prctl(PR_SET_PTRACER, PR_SET_PTRACER_ANY);
+
     // Loading runs student code too (constructors): a fault now is the controller's, at t = 0.
-    g_hdr->inController.store(kLoadingController, std::memory_order_relaxed);
-    void *module = dlopen(g_hdr->spec.modulePath, RTLD_NOW | RTLD_LOCAL);
-    g_hdr->inController.store(0, std::memory_order_relaxed);
+    void *module = loadStudentModule(g_hdr->spec.modulePath);
     if (!module)
         fail(std::string("cannot load the controller: ") + dlerror());
     g_student = reinterpret_cast<KsControllerFn>(dlsym(module, "KobukiNavigationStatechart"));
@@ -444,14 +586,14 @@ int main(int argc, char **argv)
     g_time_s = driver->nextCallTime_s();
 
     // The controller's state (template shape: an enum-typed `state` variable) goes into every row,
-    // so monitors, --break and the GUI can name it. Controllers of another shape just show no state.
-    static std::optional<debug::StateProbe> probe;
-    if (g_hdr->spec.sourcePath[0]) {
-        Diagnostics probeDiagnostics;
-        probe = debug::StateProbe::attach(g_hdr->spec.sourcePath, g_hdr->spec.modulePath, module, &probeDiagnostics);
-        if (probe)
-            driver->setStateProbe(&debug::StateProbe::readThunk, &*probe);
-    }
+    // so monitors, --break and the GUI can name it, and its scalar statics into the value ring.
+    // Controllers of another shape just show no state and no variables.
+    g_modules.push_back(std::make_unique<Module>());
+    g_modules.back()->handle = module;
+    attachModule(*g_modules.back(), g_hdr->spec.sourcePath, g_hdr->spec.modulePath);
+    if (const auto &probe = g_modules.back()->probe)
+        driver->setStateProbe(&debug::StateProbe::readThunk, const_cast<debug::StateProbe *>(&*probe));
+    initColumns();
 
     startWatchdog(g_hdr->spec.watchdog_s);
     if (WorkerMode(g_hdr->spec.mode) == WorkerMode::Interactive)

@@ -226,18 +226,7 @@ private:
     size_t m_pos = 0;
 };
 
-std::string baseName(std::string_view symbol)
-{
-    // gcc names a function-static `x` as `x.N` (N decimal).
-    const size_t dot = symbol.find('.');
-    if (dot == std::string_view::npos)
-        return std::string(symbol);
-    const std::string_view suffix = symbol.substr(dot + 1);
-    if (suffix.empty() || !std::all_of(suffix.begin(), suffix.end(),
-                                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
-        return {};
-    return std::string(symbol.substr(0, dot));
-}
+std::string baseName(std::string_view symbol) { return symbolBaseName(symbol); }
 
 bool readFile(const std::string &path, std::string *out)
 {
@@ -251,6 +240,19 @@ bool readFile(const std::string &path, std::string *out)
 }
 
 } // namespace
+
+std::string symbolBaseName(std::string_view symbol)
+{
+    // gcc names a function-static `x` as `x.N` (N decimal).
+    const size_t dot = symbol.find('.');
+    if (dot == std::string_view::npos)
+        return std::string(symbol);
+    const std::string_view suffix = symbol.substr(dot + 1);
+    if (suffix.empty() || !std::all_of(suffix.begin(), suffix.end(),
+                                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+        return {};
+    return std::string(symbol.substr(0, dot));
+}
 
 // ---------------------------------------------------------------------------------------------
 // Enums
@@ -628,6 +630,66 @@ std::vector<std::string> ControllerModule::copyVariablesFrom(const ControllerMod
     return copied;
 }
 
+namespace {
+
+/** Variables a hot swap carries: the module's own data objects, not the toolchain's. */
+bool carriable(const ElfSymbol &s)
+{
+    if (!s.object || !s.defined || s.size == 0 || s.name.empty() || s.name[0] == '_')
+        return false;
+    const std::string c = symbolBaseName(s.name);
+    return !c.empty() && !(c == "completed" && s.local && s.size == 1);   // crtstuff's flag
+}
+
+} // namespace
+
+CarryReport carryStatics(const std::vector<ElfSymbol> &from, uintptr_t fromBase,
+                         const std::vector<ElfSymbol> &to, uintptr_t toBase)
+{
+    CarryReport report;
+    std::map<std::string, int> fromCount, toCount;
+    for (const ElfSymbol &s : from)
+        if (carriable(s))
+            ++fromCount[symbolBaseName(s.name)];
+    for (const ElfSymbol &s : to)
+        if (carriable(s))
+            ++toCount[symbolBaseName(s.name)];
+    std::vector<const ElfSymbol *> used;
+    for (const ElfSymbol &t : to) {
+        if (!carriable(t))
+            continue;
+        const std::string c = symbolBaseName(t.name);
+        const ElfSymbol *match = nullptr;
+        for (const ElfSymbol &f : from)
+            if (carriable(f) && f.name == t.name)
+                match = &f;
+        if (!match && fromCount[c] == 1 && toCount[c] == 1)
+            for (const ElfSymbol &f : from)
+                if (carriable(f) && symbolBaseName(f.name) == c)
+                    match = &f;
+        if (!match) {
+            report.notCarried.push_back(c + ": new variable (starts at its initial value)");
+            continue;
+        }
+        used.push_back(match);
+        if (match->size != t.size) {
+            report.notCarried.push_back(c + ": size changed (" + std::to_string(match->size) + " -> " +
+                                        std::to_string(t.size) + " bytes; starts at its initial value)");
+            continue;
+        }
+        if (fromBase == 0 || toBase == 0)
+            continue;
+        std::memcpy(reinterpret_cast<void *>(toBase + static_cast<uintptr_t>(t.value)),
+                    reinterpret_cast<const void *>(fromBase + static_cast<uintptr_t>(match->value)),
+                    static_cast<size_t>(t.size));
+        report.carried.push_back(c);
+    }
+    for (const ElfSymbol &f : from)
+        if (carriable(f) && std::find(used.begin(), used.end(), &f) == used.end())
+            report.notCarried.push_back(symbolBaseName(f.name) + ": gone from the new code");
+    return report;
+}
+
 // ---------------------------------------------------------------------------------------------
 // StateProbe
 
@@ -819,25 +881,26 @@ std::vector<VariableDecl> StateProbe::variableDecls() const
     return out;
 }
 
+double readProbedVariable(const ProbedVariable &v)
+{
+    if (v.type == ExprType::Double) {
+        if (v.size == 4) {
+            float f;
+            std::memcpy(&f, v.address, 4);
+            return f;
+        }
+        double d;
+        std::memcpy(&d, v.address, 8);
+        return d;
+    }
+    return static_cast<double>(readInteger(v.address, v.size, v.isUnsigned));
+}
+
 void StateProbe::readVariables(std::vector<double> *out) const
 {
     out->resize(m_variables.size());
-    for (size_t k = 0; k < m_variables.size(); ++k) {
-        const ProbedVariable &v = m_variables[k];
-        if (v.type == ExprType::Double) {
-            if (v.size == 4) {
-                float f;
-                std::memcpy(&f, v.address, 4);
-                (*out)[k] = f;
-            } else {
-                double d;
-                std::memcpy(&d, v.address, 8);
-                (*out)[k] = d;
-            }
-        } else {
-            (*out)[k] = static_cast<double>(readInteger(v.address, v.size, v.isUnsigned));
-        }
-    }
+    for (size_t k = 0; k < m_variables.size(); ++k)
+        (*out)[k] = readProbedVariable(m_variables[k]);
 }
 
 std::vector<std::string> StateProbe::allVariableNames() const

@@ -10,3 +10,9 @@ target_sources(ks_sim PRIVATE
 target_compile_definitions(ks_sim PRIVATE
   KS_BUILD_WORKER_PATH="${PROJECT_BINARY_DIR}/bin/ks-sim-worker"
   KS_SOURCE_NAV_DIR="${PROJECT_SOURCE_DIR}/nav")
+
+# Debugging pieces that drive the worker (isolated replay, --break on a worker, gdb/MI); they
+# live with the debugger's sources but are listed here, next to the worker they talk to.
+target_sources(ks_sim PRIVATE
+  ${PROJECT_SOURCE_DIR}/sim/src/debug/isolated_replay.cpp
+)

@@ -61,8 +61,8 @@ bool prepareRegion(iso::SharedRegion &region, const ControllerBuild &build, cons
         rows = 16384;
         console = 4096;
     }
-    size_t rowOffset = 0, consoleOffset = 0;
-    const size_t bytes = iso::shmBytes(rows, console, &rowOffset, &consoleOffset);
+    size_t rowOffset = 0, valuesOffset = 0, consoleOffset = 0;
+    const size_t bytes = iso::shmBytes(rows, console, &rowOffset, &valuesOffset, &consoleOffset);
     if (!region.create(bytes, error))
         return false;
     auto *h = new (region.data()) iso::ShmHeader();   // zeroed memory; atomics start at 0
@@ -73,6 +73,7 @@ bool prepareRegion(iso::SharedRegion &region, const ControllerBuild &build, cons
     h->rowOffset = rowOffset;
     h->consoleCapacity = console;
     h->consoleOffset = consoleOffset;
+    h->valuesOffset = valuesOffset;
     h->period_s = period;
     iso::ShmSpec &s = h->spec;
     if (build.modulePath.size() >= sizeof s.modulePath || spec.worldPath.size() >= sizeof s.worldPath) {
@@ -96,8 +97,15 @@ bool prepareRegion(iso::SharedRegion &region, const ControllerBuild &build, cons
         s.presses[i] = iso::ShmPress{p.button, p.at_s, p.hold_s};
     }
     s.duration_s = spec.duration_s;
-    s.watchdog_s = spec.watchdog_s;
+    // Under a debugger a call may sit at a breakpoint or single-step for any time.
+    const bool debuggable = spec.debuggable && mode == iso::WorkerMode::Interactive;
+    s.watchdog_s = debuggable ? 0.0 : spec.watchdog_s;
+    s.debuggable = debuggable ? 1 : 0;
     s.maxConsoleLinesPerSecond = spec.maxConsoleLinesPerSecond;
+    s.reportVariables = spec.reportVariables ? 1 : 0;
+    s.requestedCount = uint32_t(std::min(spec.variables.size(), iso::kMaxVariables));
+    for (uint32_t j = 0; j < s.requestedCount; ++j)
+        std::snprintf(s.requested[j], iso::kNameBytes, "%s", spec.variables[j].c_str());
     return true;
 }
 
@@ -118,15 +126,30 @@ bool spawnWorker(iso::WorkerProcess &proc, const iso::SharedRegion &region, bool
     return proc.spawn(exe, {"--parent", std::to_string(getpid())}, env, region, interactive, error);
 }
 
-/** Copies new rows out of the ring and marks them read. */
-void drainRows(iso::ShmHeader *h, std::vector<TraceRow> *out)
+/** Copies new rows (and their variables, when `values`) out of the ring and marks them read. */
+void drainRows(iso::ShmHeader *h, std::vector<TraceRow> *out, std::vector<RowVariables> *values)
 {
     const uint64_t w = h->rowsWritten.load(std::memory_order_acquire);
     uint64_t r = h->rowsRead.load(std::memory_order_relaxed);
     const TraceRow *rows = iso::shmRows(h);
-    for (; r < w; ++r)
+    const iso::ShmValues *slots = iso::shmValues(h);
+    for (; r < w; ++r) {
         out->push_back(rows[r % h->rowCapacity]);
+        if (values) {
+            const iso::ShmValues &v = slots[r % h->rowCapacity];
+            values->emplace_back(v.v, v.v + std::min<size_t>(v.count, iso::kMaxVariables));
+        }
+    }
     h->rowsRead.store(r, std::memory_order_release);
+}
+
+/** Names of the value columns published so far (call after draining rows). */
+void readVariableNames(iso::ShmHeader *h, std::vector<std::string> *names)
+{
+    const uint32_t n = std::min<uint32_t>(h->variableCount.load(std::memory_order_acquire),
+                                          uint32_t(iso::kMaxVariables));
+    for (size_t j = names->size(); j < n; ++j)
+        names->emplace_back(h->variableNames[j], strnlen(h->variableNames[j], iso::kNameBytes));
 }
 
 void drainConsole(iso::ShmHeader *h, std::vector<ConsoleLine> *out)
@@ -281,7 +304,10 @@ RunOutcome runIsolated(const ControllerBuild &build, const RunSpec &spec)
         killed = true;
     }
     o.wall_s = iso::monotonicSeconds() - t0;
-    drainRows(h, &o.rows);
+    drainRows(h, &o.rows, spec.reportVariables ? &o.variables : nullptr);
+    readVariableNames(h, &o.variableNames);
+    if (o.variableNames.empty())
+        o.variables.clear();   // nothing was reported: no vector of empty vectors
     drainConsole(h, &o.console);
     appendPartialLine(h, &o);
     classify(h, st, killed, guard, o.rows.empty() ? -1.0 : o.rows.back().t_s, spec, &o);
@@ -300,7 +326,10 @@ struct InteractiveRun::Impl {
     bool ended = false;
     RunOutcome outcome;
     std::vector<TraceRow> rows;          ///< drained, not yet handed out
+    std::vector<RowVariables> values;    ///< parallel to rows
+    std::vector<std::string> names;      ///< value columns published so far
     std::vector<ConsoleLine> console;
+    uint32_t swapSeq = 0;
     uint64_t requested = 0;
     double lastRowTime_s = -1.0;
     uint64_t watchedCall = 0;
@@ -309,9 +338,10 @@ struct InteractiveRun::Impl {
     void drain()
     {
         const size_t before = rows.size();
-        drainRows(h, &rows);
+        drainRows(h, &rows, &values);
         if (rows.size() > before)
             lastRowTime_s = rows.back().t_s;
+        readVariableNames(h, &names);
         drainConsole(h, &console);
     }
 
@@ -328,6 +358,8 @@ struct InteractiveRun::Impl {
     /** Ends a worker stuck inside one call for too long (wall clock; the CPU watchdog misses sleeps). */
     void guard()
     {
+        if (spec.debuggable)
+            return;   // a worker at a breakpoint is not stuck
         if (h->inController.load(std::memory_order_relaxed) != 1) {   // not in a call (or loading)
             watchedCall = 0;
             return;
@@ -391,21 +423,141 @@ bool InteractiveRun::start(std::string *error)
 
 std::vector<TraceRow> InteractiveRun::advance(uint32_t ticks)
 {
+    return advance(ticks, nullptr);
+}
+
+std::vector<TraceRow> InteractiveRun::poll()
+{
+    return poll(nullptr);
+}
+
+std::vector<TraceRow> InteractiveRun::advance(uint32_t ticks, std::vector<RowVariables> *values)
+{
     Impl &d = *m_impl;
     if (d.started && !d.ended && ticks > 0) {
         iso::Command c{uint32_t(iso::CommandKind::Advance), ticks, 0, 0};
         if (d.proc.send(&c, sizeof c))
             d.requested += ticks;
     }
-    return poll();
+    return poll(values);
 }
 
-std::vector<TraceRow> InteractiveRun::poll()
+std::vector<TraceRow> InteractiveRun::poll(std::vector<RowVariables> *values)
 {
-    m_impl->pump();
+    Impl &d = *m_impl;
+    d.pump();
     std::vector<TraceRow> out;
-    out.swap(m_impl->rows);
+    out.swap(d.rows);
+    if (values) {
+        values->clear();
+        values->swap(d.values);
+    } else {
+        d.values.clear();
+    }
     return out;
+}
+
+std::vector<std::string> InteractiveRun::variableNames() const
+{
+    Impl &d = *m_impl;
+    d.pump();
+    return d.names;
+}
+
+uint64_t InteractiveRun::ticksRequested() const
+{
+    return m_impl->requested;
+}
+
+int InteractiveRun::workerPid() const
+{
+    const Impl &d = *m_impl;
+    return d.started && !d.ended ? d.proc.pid() : -1;
+}
+
+bool InteractiveRun::swapController(const ControllerBuild &newBuild, std::string *report,
+                                    SwapResult *result)
+{
+    Impl &d = *m_impl;
+    SwapResult r;
+    const double t0 = iso::monotonicSeconds();
+    auto done = [&](bool ok) {
+        r.ok = ok;
+        r.latency_s = iso::monotonicSeconds() - t0;
+        if (report) {
+            if (!ok) {
+                *report = r.message;
+            } else {
+                std::string text = "swapped at tick " + std::to_string(r.atTick) + "; carried: ";
+                for (size_t k = 0; k < r.carried.size(); ++k)
+                    text += (k ? ", " : "") + r.carried[k];
+                if (r.carried.empty())
+                    text += "(nothing)";
+                if (!r.notCarried.empty()) {
+                    text += "; not carried: ";
+                    for (size_t k = 0; k < r.notCarried.size(); ++k)
+                        text += (k ? "; " : "") + r.notCarried[k];
+                }
+                *report = text;
+            }
+        }
+        if (result)
+            *result = r;
+        return ok;
+    };
+    d.pump();
+    if (!d.started || d.ended) {
+        r.message = "the run has ended; start a new run to swap controllers";
+        return done(false);
+    }
+    if (!newBuild.ok) {
+        r.message = "the new controller did not compile";
+        return done(false);
+    }
+    if (newBuild.modulePath.size() >= iso::kPathBytes || newBuild.sourcePath.size() >= iso::kPathBytes) {
+        r.message = "path too long: " + newBuild.modulePath;
+        return done(false);
+    }
+    std::snprintf(d.h->swapModulePath, iso::kPathBytes, "%s", newBuild.modulePath.c_str());
+    std::snprintf(d.h->swapSourcePath, iso::kPathBytes, "%s", newBuild.sourcePath.c_str());
+    const uint32_t seq = ++d.swapSeq;
+    iso::Command c{uint32_t(iso::CommandKind::Swap), seq, 0, 0};
+    if (!d.proc.send(&c, sizeof c)) {
+        r.message = "cannot reach the simulator worker";
+        return done(false);
+    }
+    // The worker answers after the ticks already asked for; rows keep draining meanwhile.
+    constexpr double kSwapTimeout_s = 10.0;
+    while (d.h->swapDone.load(std::memory_order_acquire) != seq) {
+        d.pump();
+        if (d.ended) {
+            r.message = "the worker ended before the swap: " + d.outcome.message;
+            return done(false);
+        }
+        if (iso::monotonicSeconds() - t0 > kSwapTimeout_s) {
+            r.message = "the worker did not answer the swap within 10 s";
+            return done(false);
+        }
+        usleep(100);
+    }
+    r.atTick = d.h->swapTick;
+    const std::string text(d.h->swapReport, strnlen(d.h->swapReport, iso::kSwapReportBytes));
+    size_t at = 0;
+    while (at < text.size()) {
+        size_t nl = text.find('\n', at);
+        if (nl == std::string::npos)
+            nl = text.size();
+        const std::string line = text.substr(at, nl - at);
+        at = nl + 1;
+        if (line.rfind("carried ", 0) == 0)
+            r.carried.push_back(line.substr(8));
+        else if (line.rfind("kept ", 0) == 0)
+            r.notCarried.push_back(line.substr(5));
+        else if (line.rfind("error ", 0) == 0)
+            r.message = line.substr(6);
+    }
+    d.pump();   // the value columns a new static added
+    return done(d.h->swapOk != 0);
 }
 
 void InteractiveRun::setButton(int button, bool down)

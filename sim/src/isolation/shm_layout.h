@@ -1,6 +1,7 @@
 // shm_layout.h - the shared-memory region between a caller and ks-sim-worker (POD, one version).
 //
-// Layout: ShmHeader | TraceRow[rowCapacity] | ShmConsoleLine[consoleCapacity].
+// Layout: ShmHeader | TraceRow[rowCapacity] | ShmValues[rowCapacity] | ShmConsoleLine[consoleCapacity].
+// ShmValues slot i holds the controller variables after the tick of row slot i (same counters).
 // The caller creates and fills the spec, the worker writes everything else. Rows and console
 // lines are single-producer/single-consumer rings: the producer writes the slot, then publishes
 // with a release store of the *Written counter; the consumer reads after an acquire load and
@@ -16,7 +17,10 @@
 namespace ks::sim::isolation {
 
 constexpr uint32_t kShmMagic = 0x4b53574bu;  // "KSWK"
-constexpr uint32_t kShmVersion = 2;   // 2: sourcePath for the state probe
+constexpr uint32_t kShmVersion = 3;   // 2: sourcePath for the state probe; 3: variables, swap
+constexpr size_t kMaxVariables = 32;  ///< = ks::sim::kMaxRowVariables
+constexpr size_t kNameBytes = 64;
+constexpr size_t kSwapReportBytes = 8192;
 constexpr size_t kMaxPresses = 64;
 constexpr size_t kConsoleLineBytes = 200;
 constexpr size_t kPathBytes = 4096;
@@ -56,6 +60,16 @@ struct ShmSpec {
     double duration_s;             ///< 0 = unlimited (interactive)
     double watchdog_s;
     int32_t maxConsoleLinesPerSecond;
+    uint32_t reportVariables;      ///< 1: fill ShmValues each tick
+    uint32_t requestedCount;       ///< names in requested; 0 = every scalar static found
+    char requested[kMaxVariables][kNameBytes];
+    uint32_t debuggable;           ///< 1: allow ptrace from any process, no CPU watchdog
+};
+
+/** The controller variables after one tick; index j names ShmHeader::variableNames[j]. */
+struct ShmValues {
+    uint32_t count;
+    double v[kMaxVariables];
 };
 
 struct ShmConsoleLine {
@@ -65,10 +79,10 @@ struct ShmConsoleLine {
 };
 
 /** Interactive commands, one fixed-size message each on the command pipe. */
-enum class CommandKind : uint32_t { Advance = 1, Button = 2, Quit = 3 };
+enum class CommandKind : uint32_t { Advance = 1, Button = 2, Quit = 3, Swap = 4 };
 struct Command {
     uint32_t kind;
-    uint32_t ticks;     ///< Advance
+    uint32_t ticks;     ///< Advance; Swap: sequence number
     int32_t button;     ///< Button
     int32_t down;
 };
@@ -82,6 +96,7 @@ struct ShmHeader {
     uint64_t rowOffset;
     uint64_t consoleCapacity;
     uint64_t consoleOffset;
+    uint64_t valuesOffset;
 
     // --- worker -> caller ---
     std::atomic<uint32_t> status;        ///< WorkerStatus
@@ -104,8 +119,18 @@ struct ShmHeader {
     uint32_t partialLength;              ///< console text after the last newline
     char partialLine[kConsoleLineBytes];
     char error[1024];                    ///< worker error (module or world failed to load)
+    /** Names of the value columns; count published (release) before the first row using it. */
+    std::atomic<uint32_t> variableCount;
+    char variableNames[kMaxVariables][kNameBytes];
+    /** Swap answer: text lines "carried NAME" / "kept NAME: why" / "error TEXT", then swapDone = seq. */
+    std::atomic<uint32_t> swapDone;
+    uint32_t swapOk;
+    uint32_t swapTick;
+    char swapReport[kSwapReportBytes];
 
     // --- caller -> worker ---
+    char swapModulePath[kPathBytes];     ///< written before a Swap command
+    char swapSourcePath[kPathBytes];
     std::atomic<uint64_t> rowsRead;
     std::atomic<uint64_t> consoleRead;
 };
@@ -117,6 +142,11 @@ inline TraceRow *shmRows(ShmHeader *h)
     return reinterpret_cast<TraceRow *>(reinterpret_cast<char *>(h) + h->rowOffset);
 }
 
+inline ShmValues *shmValues(ShmHeader *h)
+{
+    return reinterpret_cast<ShmValues *>(reinterpret_cast<char *>(h) + h->valuesOffset);
+}
+
 inline ShmConsoleLine *shmConsole(ShmHeader *h)
 {
     return reinterpret_cast<ShmConsoleLine *>(reinterpret_cast<char *>(h) + h->consoleOffset);
@@ -124,13 +154,15 @@ inline ShmConsoleLine *shmConsole(ShmHeader *h)
 
 /** Bytes needed for a region with these capacities (page-rounded). */
 inline size_t shmBytes(uint64_t rowCapacity, uint64_t consoleCapacity, size_t *rowOffset,
-                       size_t *consoleOffset)
+                       size_t *valuesOffset, size_t *consoleOffset)
 {
     auto align = [](size_t v, size_t a) { return (v + a - 1) / a * a; };
     size_t rows = align(sizeof(ShmHeader), 64);
-    size_t console = align(rows + rowCapacity * sizeof(TraceRow), 64);
+    size_t values = align(rows + rowCapacity * sizeof(TraceRow), 64);
+    size_t console = align(values + rowCapacity * sizeof(ShmValues), 64);
     size_t total = align(console + consoleCapacity * sizeof(ShmConsoleLine), 4096);
     *rowOffset = rows;
+    *valuesOffset = values;
     *consoleOffset = console;
     return total;
 }

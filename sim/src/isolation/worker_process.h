@@ -61,6 +61,8 @@ public:
     /** Closes the command pipe (the worker reads end-of-file and quits). */
     void closeCommands();
     bool running() const { return m_pid > 0 && !m_reaped; }
+    /** The child's process id (-1 before spawn). */
+    int pid() const { return m_pid; }
 
 private:
     int m_pid = -1;

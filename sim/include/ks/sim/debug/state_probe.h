@@ -117,6 +117,25 @@ private:
     std::vector<ElfSymbol> m_symbols;
 };
 
+/** The C name of a symbol: "state" for "state" and gcc's function-static "state.0"; empty otherwise. */
+std::string symbolBaseName(std::string_view symbol);
+
+/** What carryStatics() copied. */
+struct CarryReport {
+    std::vector<std::string> carried;      ///< C names copied
+    std::vector<std::string> notCarried;   ///< "name: why" (new variable, size changed, gone)
+};
+
+/**
+ * Hot swap: copies every variable (statics, function-statics, globals) of an old controller
+ * module into the new module's variable of the same name when the sizes match. Symbols match by
+ * exact name ("state.0"), else by C name when that is unique in both modules (gcc renumbers
+ * function-statics when code changes). Toolchain symbols (leading '_', crtstuff's completed.N)
+ * are left alone. `fromBase`/`toBase` are load bases (moduleLoadBase).
+ */
+CarryReport carryStatics(const std::vector<ElfSymbol> &from, uintptr_t fromBase,
+                         const std::vector<ElfSymbol> &to, uintptr_t toBase);
+
 /** Load base of a dlopen'ed object (its link map's l_addr); 0 and *error if unknown. */
 uintptr_t moduleLoadBase(void *dlHandle, std::string *error);
 
@@ -128,6 +147,9 @@ struct ProbedVariable {
     const void *address = nullptr;
     size_t size = 0;
 };
+
+/** The current value of a probed variable, as a double (integers exactly up to 2^53). */
+double readProbedVariable(const ProbedVariable &variable);
 
 /**
  * Reads the controller's current state and its names. The worker calls read() after each
