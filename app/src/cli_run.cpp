@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "ks/sim/debug/break_run.h"
+#include "ks/sim/debug/isolated_replay.h"
 #include "ks/sim/debug/state_probe.h"
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/world.h"
@@ -133,7 +134,9 @@ int cmdRun(const Args &args)
         "With --break EXPR (a C condition over sensors.<field>, netDistance, netAngle, accelAxes.x,\n"
         "t, tick, state, ... e.g. 'sensors.bumps_wheelDrops.bumpLeft && netAngle < -45'), prints\n"
         "the first tick where EXPR holds with its time, state and every sensor, instead of the\n"
-        "summary (see docs/debugging.md).\n"
+        "summary (see docs/debugging.md). EXPR may also name the controller's scalar statics\n"
+        "(e.g. 'angleAtManeuverStart != 0'). The run stops at that tick; --trace then holds the\n"
+        "rows up to it.\n"
         "\n"
         "Exit codes: 0 completed (with --break: EXPR held), 3 abnormal termination of the\n"
         "controller, 4 --break EXPR never held, 2 bad input or usage (compile errors are\n"
@@ -230,9 +233,10 @@ int cmdRun(const Args &args)
         return kExitUsage;
     }
 
-    std::optional<debug::Expr> breakExpr;
+    const std::optional<std::string> breakText = p.get("--break");
     debug::BreakReportOptions breakNames;
-    if (auto text = p.get("--break")) {
+    debug::ExprOptions exprOptions;
+    if (breakText) {
         // State names (DRIVE, TURN) come from the controller's enum, as the debugger's probe names them.
         std::ifstream in(controller);
         std::ostringstream source;
@@ -240,12 +244,12 @@ int cmdRun(const Args &args)
         const auto enums = debug::parseEnums(source.str(), controller);
         if (const debug::EnumDef *e = debug::stateEnum(enums, source.str(), controller, nullptr))
             breakNames.stateNames = debug::denseNames(e->values);
-        debug::ExprOptions exprOptions;
         exprOptions.stateNames = breakNames.stateNames;
         debug::ExprError exprError;
-        breakExpr = debug::Expr::compile(*text, exprOptions, &exprError);
-        if (!breakExpr) {
-            std::cerr << "kobuki-studio run: --break '" << *text << "': " << exprError.message << '\n';
+        // Checked before compiling the controller; controller variables are known only after it.
+        if (!debug::Expr::compile(*breakText, exprOptions, &exprError) &&
+            exprError.message.find("unknown") == std::string::npos) {
+            std::cerr << "kobuki-studio run: --break '" << *breakText << "': " << exprError.message << '\n';
             return kExitUsage;
         }
     }
@@ -262,6 +266,65 @@ int cmdRun(const Args &args)
         discardBuild(build);
         return kExitUsage;
     }
+
+    if (breakText) {
+        // The controller's scalar statics may appear in EXPR (e.g. 'angleAtManeuverStart > 10'):
+        // the worker reports exactly these, in this order, with every row.
+        std::string why;
+        exprOptions.variables = debug::declaredVariables(build.sourcePath, build.modulePath, &why);
+        if (exprOptions.variables.size() > kMaxRowVariables)
+            exprOptions.variables.resize(kMaxRowVariables);
+        spec.variables.clear();
+        for (const auto &v : exprOptions.variables)
+            spec.variables.push_back(v.name);
+        spec.reportVariables = !spec.variables.empty();
+        debug::ExprError exprError;
+        const std::optional<debug::Expr> breakExpr = debug::Expr::compile(*breakText, exprOptions, &exprError);
+        if (!breakExpr) {
+            std::cerr << "kobuki-studio run: --break '" << *breakText << "': " << exprError.message << '\n';
+            discardBuild(build);
+            return kExitUsage;
+        }
+        // Stops the worker at the hit: a break at 2 s of a 10-minute run simulates about 2 s.
+        const debug::IsolatedBreak result = debug::runIsolatedUntilBreak(build, spec, *breakExpr);
+        discardBuild(build);
+        const RunOutcome &o = result.outcome;
+        const debug::BreakStop &stop = result.stop;
+        if (o.end == RunEnd::WorkerError) {
+            std::cerr << "kobuki-studio run: " << o.message << '\n';
+            return kExitUsage;
+        }
+        if (auto trace = p.get("--trace")) {
+            if (!writeTraceCsv(*trace, result.rows, &error)) {
+                std::cerr << "kobuki-studio run: --trace '" << *trace << "': " << error << '\n';
+                return kExitUsage;
+            }
+        }
+        const debug::BreakReportOptions &names = breakNames;
+        const bool stateUnknown = std::all_of(result.rows.begin(), result.rows.end(),
+                                              [](const TraceRow &r) { return r.state < 0; });
+        if (stateUnknown && breakExpr->text().find("state") != std::string::npos)
+            std::cerr << "kobuki-studio run: note: the controller's state is not known in this run "
+                         "(state reads -1 on every tick)\n";
+        if (json) {
+            std::cout << "{\"controller\": " << jsonString(controller) << ", \"break\": "
+                      << jsonString(breakExpr->text()) << ", \"hit\": " << (stop.hit ? "true" : "false")
+                      << ", \"tick\": " << stop.row.tick << ", \"t_s\": " << num(stop.row.t_s, 3)
+                      << ", \"state\": " << jsonString(debug::stateName(stop.row.state, names.stateNames))
+                      << ", \"end\": " << jsonString(endName(o.end))
+                      << ", \"ticks_simulated\": " << result.ticksSimulated << "}\n";
+        } else {
+            std::cout << debug::formatBreakStop(stop, *breakExpr, names);
+            for (size_t j = 0; stop.hit && j < result.variableNames.size() && j < result.values.size(); ++j)
+                std::cout << "  " << result.variableNames[j] << " = " << num(result.values[j], std::floor(result.values[j]) == result.values[j] ? 0 : 4) << '\n';
+            if (!stop.hit && o.end != RunEnd::Completed)
+                std::cout << "  ended             " << o.message << '\n';
+        }
+        if (stop.hit)
+            return kExitOk;
+        return o.end == RunEnd::Completed ? kExitBreakNotHit : kExitAbnormal;
+    }
+
     RunOutcome o = runIsolated(build, spec);
     discardBuild(build);
     if (o.end == RunEnd::WorkerError) {
@@ -273,30 +336,6 @@ int cmdRun(const Args &args)
             std::cerr << "kobuki-studio run: --trace '" << *trace << "': " << error << '\n';
             return kExitUsage;
         }
-    }
-
-    if (breakExpr) {
-        const debug::BreakStop stop = debug::runUntilBreak(*breakExpr, o.rows);
-        const debug::BreakReportOptions &names = breakNames;
-        const bool stateUnknown = std::all_of(o.rows.begin(), o.rows.end(),
-                                              [](const TraceRow &r) { return r.state < 0; });
-        if (stateUnknown && breakExpr->text().find("state") != std::string::npos)
-            std::cerr << "kobuki-studio run: note: the controller's state is not known in this run "
-                         "(state reads -1 on every tick)\n";
-        if (json) {
-            std::cout << "{\"controller\": " << jsonString(controller) << ", \"break\": "
-                      << jsonString(breakExpr->text()) << ", \"hit\": " << (stop.hit ? "true" : "false")
-                      << ", \"tick\": " << stop.row.tick << ", \"t_s\": " << num(stop.row.t_s, 3)
-                      << ", \"state\": " << jsonString(debug::stateName(stop.row.state, names.stateNames))
-                      << ", \"end\": " << jsonString(endName(o.end)) << "}\n";
-        } else {
-            std::cout << debug::formatBreakStop(stop, *breakExpr, names);
-            if (!stop.hit && o.end != RunEnd::Completed)
-                std::cout << "  ended             " << o.message << '\n';
-        }
-        if (stop.hit)
-            return kExitOk;
-        return o.end == RunEnd::Completed ? kExitBreakNotHit : kExitAbnormal;
     }
 
     const Summary s = summarize(o.rows);

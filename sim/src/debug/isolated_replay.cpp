@@ -121,6 +121,8 @@ IsolatedBreak runIsolatedUntilBreak(const ControllerBuild &build, const RunSpec 
         take(run.poll(&v), v);
         out.ticksSimulated = out.rows.size();
         out.rows.resize(scanned + 1);
+        out.values = values[scanned];
+        out.variableNames = run.variableNames();
         out.outcome = run.outcome();
         out.outcome.end = RunEnd::StoppedAtBreak;
     };
@@ -141,6 +143,9 @@ IsolatedBreak runIsolatedUntilBreak(const ControllerBuild &build, const RunSpec 
             }
             out.ticksSimulated = out.rows.size();
             out.outcome = run.outcome();
+            out.variableNames = run.variableNames();
+            if (!values.empty())
+                out.values = values.back();
             return out;
         }
         if (run.pendingTicks() < chunkTicks)

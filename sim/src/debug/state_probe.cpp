@@ -830,6 +830,14 @@ std::optional<StateProbe> StateProbe::attachSource(std::string_view source, cons
     }
 
     // The controller's other statics and globals that the source declares with a basic type.
+    probe.m_variables = scalarVariables(symbols, source, enums, base);
+    return probe;
+}
+
+std::vector<ProbedVariable> scalarVariables(const std::vector<ElfSymbol> &symbols, std::string_view source,
+                                            const std::vector<EnumDef> &enums, uintptr_t base)
+{
+    std::vector<ProbedVariable> out;
     std::vector<std::string> seen{"state"};
     for (const ElfSymbol &s : symbols) {
         if (!s.object || !s.defined || s.size == 0 || s.size > 8)
@@ -849,11 +857,28 @@ std::optional<StateProbe> StateProbe::attachSource(std::string_view source, cons
         v.name = name;
         v.type = kind;
         v.isUnsigned = isUnsigned;
-        v.address = reinterpret_cast<const void *>(base + static_cast<uintptr_t>(s.value));
+        v.address = base ? reinterpret_cast<const void *>(base + static_cast<uintptr_t>(s.value)) : nullptr;
         v.size = static_cast<size_t>(s.size);
-        probe.m_variables.push_back(v);
+        out.push_back(v);
     }
-    return probe;
+    return out;
+}
+
+std::vector<VariableDecl> declaredVariables(const std::string &sourcePath, const std::string &modulePath,
+                                            std::string *error)
+{
+    std::string source;
+    if (!readFile(sourcePath, &source)) {
+        *error = "cannot read " + sourcePath;
+        return {};
+    }
+    std::vector<ElfSymbol> symbols;
+    if (!readElfSymbols(modulePath, &symbols, error))
+        return {};
+    std::vector<VariableDecl> out;
+    for (const ProbedVariable &v : scalarVariables(symbols, source, parseEnums(source, sourcePath), 0))
+        out.push_back({v.name, v.type});
+    return out;
 }
 
 int32_t StateProbe::read() const

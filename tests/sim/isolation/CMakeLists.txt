@@ -45,3 +45,10 @@ ks_cli_scenario(missing_chart 2 "no-such-chart.scxml: error: no such statechart 
 # The worker reads the controller's state (template shape) into every row: --break can name it.
 ks_cli_scenario(break_on_state 0 "held at tick [0-9]+, t = [0-9.]+ s, state TURN"
   run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --duration 10 --break "state == TURN")
+# --break stops the worker at the hit: a break at 2 s of a 600 s run simulates a few dozen ticks
+# (2 s = 25 ticks plus at most two 64-tick chunks in flight), not 7,500.
+ks_cli_scenario(break_stops_early 0 "\"hit\": true, \"tick\": 25,.*\"end\": \"stopped at break\", \"ticks_simulated\": ([2-9][0-9]|1[0-5][0-9])}"
+  run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --duration 600 --break "t >= 2" --json)
+# Controller statics can be named in EXPR: the template stores netAngle when a turn starts.
+ks_cli_scenario(break_on_variable 0 "held at tick [0-9]+, t = [0-9.]+ s, state DRIVE"
+  run ${PROJECT_SOURCE_DIR}/resources/controllers/template.c --duration 30 --break "angleAtManeuverStart != 0")

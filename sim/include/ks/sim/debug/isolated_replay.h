@@ -49,6 +49,8 @@ struct IsolatedBreak {
     RunOutcome outcome;                  ///< how the worker ended (Completed when stopped at the hit)
     std::vector<TraceRow> rows;          ///< every row simulated (through the hit)
     uint64_t ticksSimulated = 0;         ///< rows the worker produced (the hit tick + 1 when hit early)
+    std::vector<std::string> variableNames;   ///< the controller variables reported (RunSpec::variables)
+    RowVariables values;                 ///< their values at stop.row
 };
 
 /**

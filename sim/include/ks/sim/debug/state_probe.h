@@ -148,6 +148,21 @@ struct ProbedVariable {
     size_t size = 0;
 };
 
+/**
+ * The scalar statics and globals of a controller (what StateProbe::variables() reports): symbols
+ * of the module whose C name the source declares with an integer, enum, bool or floating type,
+ * the state variable left out. Addresses are base + symbol value (nullptr when base is 0).
+ */
+std::vector<ProbedVariable> scalarVariables(const std::vector<ElfSymbol> &symbols, std::string_view source,
+                                            const std::vector<EnumDef> &enums, uintptr_t base);
+
+/**
+ * The same names and types without loading the module (no student code runs): from its ELF
+ * symbols and the source, in the order the worker reports them. Empty with *error on failure.
+ */
+std::vector<VariableDecl> declaredVariables(const std::string &sourcePath, const std::string &modulePath,
+                                            std::string *error);
+
 /** The current value of a probed variable, as a double (integers exactly up to 2^53). */
 double readProbedVariable(const ProbedVariable &variable);
 
