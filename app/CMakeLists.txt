@@ -19,12 +19,18 @@ if(KS_BUILD_GUI)
     src/gui/workspace.cpp
     src/gui/world_document.cpp
     src/gui/world_edit_tool.cpp
+    # ---- deploy ----
+    src/gui/deploy_panel.cpp
+    src/gui/deploy_panel_actions.cpp
+    src/gui/main_window_deploy.cpp
+    src/gui/virtual_kobuki_run.cpp
   )
   add_library(ks::app_gui ALIAS ks_app_gui)
   set_target_properties(ks_app_gui PROPERTIES AUTOMOC ON)
   target_include_directories(ks_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_features(ks_app_gui PUBLIC cxx_std_20)
   target_link_libraries(ks_app_gui PUBLIC ks::sim ks::editor_ui Qt6::Widgets Qt6::Concurrent)
+  target_link_libraries(ks_app_gui PUBLIC ks::deploy ks::virtual_kobuki)   # ---- deploy ----
   target_compile_definitions(ks_app_gui PRIVATE KS_VERSION="${PROJECT_VERSION}")
   ks_set_warnings(ks_app_gui)
   set(ks_gui_entry)

@@ -10,6 +10,7 @@ add_library(ks_deploy STATIC
   src/toolchain.cpp
   src/robot_build.cpp
   src/secret_store.cpp
+  src/keyring_secret_store.cpp
   src/known_hosts.cpp
   src/ssh_keys.cpp
   src/ssh_session.cpp

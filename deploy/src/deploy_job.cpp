@@ -28,6 +28,7 @@ void DeployJob::report(const QString &action, const Status &st)
 
 void DeployJob::deploy(const QString &localBinary, double follow_s)
 {
+    m_cancel.store(false);   // a cancel asked before this action ran was meant for an older follow
     Status st = m_deployer->deploy(localBinary.toStdString());
     report("deploy", st);
     if (st.ok() && follow_s != 0)
@@ -36,13 +37,23 @@ void DeployJob::deploy(const QString &localBinary, double follow_s)
 
 void DeployJob::follow(double seconds)
 {
+    // The flag is not reset here: a cancel asked while this follow was still queued must end it.
+    Status st = m_deployer->followLog(seconds, [this] { return m_cancel.load(); });
     m_cancel.store(false);
-    report("follow", m_deployer->followLog(seconds, [this] { return m_cancel.load(); }));
+    report("follow", st);
 }
 
-void DeployJob::stop() { report("stop", m_deployer->stop()); }
+void DeployJob::stop()
+{
+    m_cancel.store(false);
+    report("stop", m_deployer->stop());
+}
 
-void DeployJob::emergencyStop() { report("estop", m_deployer->emergencyStop()); }
+void DeployJob::emergencyStop()
+{
+    m_cancel.store(false);
+    report("estop", m_deployer->emergencyStop());
+}
 
 void DeployJob::acceptHostKeyAndRetry(const QString &localBinary)
 {
@@ -50,6 +61,41 @@ void DeployJob::acceptHostKeyAndRetry(const QString &localBinary)
     o.hostKeyPolicy = HostKeyPolicy::AcceptNew;
     makeDeployer(o);
     deploy(localBinary, -1);
+}
+
+void DeployJob::trustHostKey(const QString &fingerprint)
+{
+    DeployOptions o = m_options;
+    o.hostKeyPolicy = HostKeyPolicy::AcceptNew;
+    o.target.acceptedFingerprint = fingerprint.toStdString();
+    m_cancel.store(false);
+    makeDeployer(o);
+    report("trust-host-key", m_deployer->open());
+}
+
+void DeployJob::setOptions(const DeployOptions &options)
+{
+    m_options = options;
+    makeDeployer(m_options);
+}
+
+void DeployJob::listSerialDevices()
+{
+    m_cancel.store(false);
+    std::vector<std::string> devices;
+    Status st = m_deployer->listSerialDevices(devices);
+    QStringList list;
+    for (const auto &d : devices)
+        list << QString::fromStdString(d);
+    if (st.ok())
+        emit serialDevices(list);
+    report("list-serial", st);
+}
+
+void DeployJob::installPublicKey(const QString &publicKeyLine)
+{
+    m_cancel.store(false);
+    report("install-key", m_deployer->installPublicKey(publicKeyLine.toStdString()));
 }
 
 } // namespace ks::deploy

@@ -222,9 +222,11 @@ RobotBuildResult buildRobot(const RobotBuildRequest &request)
             args << f;
     }
     args << "-O2";
-    for (const std::string &f : myRioTargetFlags())
-        args << QString::fromStdString(f);
-    args << QString(KS_ARM_LINK_FLAGS).split(' ', Qt::SkipEmptyParts);
+    if (tc.kind != ToolchainKind::Host) {   // a host build runs here, against the virtual Kobuki
+        for (const std::string &f : myRioTargetFlags())
+            args << QString::fromStdString(f);
+        args << QString(KS_ARM_LINK_FLAGS).split(' ', Qt::SkipEmptyParts);
+    }
     args << "-fdiagnostics-color=never" << "-Wall";
     if (!tc.sysroot.empty())
         args << "--sysroot=" + QString::fromStdString(tc.sysroot);

@@ -191,8 +191,19 @@ Status SshSession::connect(HostKeyPolicy policy)
         return st;
     case SSH_KNOWN_HOSTS_UNKNOWN:
     case SSH_KNOWN_HOSTS_NOT_FOUND:
-        if (policy == HostKeyPolicy::AcceptNew)
+        if (policy == HostKeyPolicy::AcceptNew &&
+            (m_target.acceptedFingerprint.empty() || m_target.acceptedFingerprint == m_fingerprint))
             return acceptHostKey();
+        if (policy == HostKeyPolicy::AcceptNew) {
+            st = Status::error(ErrorKind::HostKeyUnknown,
+                               "the host key of " + m_target.host + ":" + std::to_string(m_target.port) +
+                                   " is not the one you confirmed (" + m_target.acceptedFingerprint +
+                                   "): not recorded",
+                               "compare the new fingerprint with the target's before accepting it");
+            st.fingerprint = m_fingerprint;
+            m_h->reset();
+            return st;
+        }
         st = Status::error(ErrorKind::HostKeyUnknown,
                            "the host key of " + m_target.host + ":" + std::to_string(m_target.port) +
                                " (" + keyType + ") is not known yet",

@@ -114,6 +114,23 @@ Toolchain defaultToolchain()
     return all.empty() ? Toolchain{} : all.front();
 }
 
+Toolchain hostToolchain()
+{
+    Toolchain t;
+    t.kind = ToolchainKind::Host;
+    QString cc = QProcessEnvironment::systemEnvironment().value("CC");
+    for (const QString &name : {cc, QString("cc"), QString("gcc")}) {
+        if (name.isEmpty())
+            continue;
+        if (QString p = QStandardPaths::findExecutable(name); !p.isEmpty()) {
+            t.compiler = p.toStdString();
+            break;
+        }
+    }
+    t.label = t.compiler.empty() ? std::string() : "host compiler (" + t.compiler + ")";
+    return t;
+}
+
 std::string CompilerMessage::format() const
 {
     std::ostringstream out;

@@ -14,3 +14,8 @@ add_test(NAME app_gui_screenshot_xvfb
                  ${PROJECT_BINARY_DIR}/app_gui_screenshot.png)
 set_tests_properties(app_gui_screenshot_xvfb PROPERTIES TIMEOUT 90
                      ENVIRONMENT "KS_RESOURCES_DIR=${PROJECT_SOURCE_DIR}/resources")
+
+# ---- deploy ---- the Deploy dock against a loopback sshd and the virtual Kobuki (own target).
+if(TARGET ks_test_sshd)
+  add_subdirectory(deploy)
+endif()

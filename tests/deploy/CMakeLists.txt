@@ -1,11 +1,14 @@
 # tests/deploy: toolchains and robot build, the SSH layer and the deployer against a loopback sshd.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+# Shared with tests/app/deploy and tests/bench/deploy: the loopback sshd, loopback_target.h
+# (DeployOptions for it) and hil_helpers.h (a virtual Kobuki on a thread; link ks::virtual_kobuki).
 add_library(ks_test_sshd STATIC loopback_sshd.cpp)
-target_link_libraries(ks_test_sshd PUBLIC Qt6::Core)
+target_include_directories(ks_test_sshd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ks_test_sshd PUBLIC Qt6::Core ks::deploy)
 ks_set_warnings(ks_test_sshd)
 
 ks_add_gtest(ks_deploy_tests
-  SOURCES ssh_test.cpp deployer_test.cpp deploy_job_test.cpp toolchain_test.cpp
+  SOURCES ssh_test.cpp deployer_test.cpp deploy_job_test.cpp toolchain_test.cpp keyring_test.cpp
   LIBS ks::deploy ks_test_sshd)
 
 # Hardware in the loop: the virtual Kobuki with the real kobuki-robot (host, and ARM under qemu

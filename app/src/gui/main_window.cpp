@@ -51,6 +51,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     createDocks();
     createActions();
     createRunToolBar();
+    createDeploy();   // ---- deploy ----
     connectRun();
     connect(m_workspace, &Workspace::changedOnDisk, this, &MainWindow::onChangedOnDisk);
     m_autosaveTimer->setInterval(options.autosaveInterval_ms);

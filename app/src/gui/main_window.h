@@ -34,6 +34,7 @@ class ChartEditor;
 namespace ks::app {
 
 class ConsolePanel;
+class DeployPanel;   // ---- deploy ----
 class DiagnosticsPanel;
 class PlotPanel;
 class RequirementsPanel;
@@ -120,6 +121,14 @@ public:
     /** The Statechart tab's editor, null until a chart is opened. */
     ks::editor::ChartEditor *chartEditor() const { return m_chart; }
 
+    // ---- deploy ----
+    /** The Deploy dock (target settings, deploy steps and log, virtual Kobuki). */
+    DeployPanel *deployPanel() const { return m_deployPanel; }
+    /** Saves, builds for the robot and deploys from the Deploy dock (toolbar "Deploy to robot"). */
+    void deployToRobot();
+    /** Saves, then runs the controller against the virtual Kobuki in the current world. */
+    void runOnVirtualKobuki();
+
 signals:
     /** A Grade run finished (score out of maxScore). */
     void gradeFinished(double score, double maxScore);
@@ -158,6 +167,11 @@ private:
     void feedMonitors();
     void updateLamps();
     ks::sim::SimConfig simConfig() const;
+    // ---- deploy ----
+    void createDeploy();
+    void syncDeploySettings();
+    DeployPanel *m_deployPanel = nullptr;
+    QString m_deploySettingsFolder;   ///< workspace whose deploy settings the panel shows
 
     MainWindowOptions m_options;
     Asker m_ask;

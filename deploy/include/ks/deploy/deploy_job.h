@@ -3,6 +3,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 #include <atomic>
 #include <memory>
@@ -24,7 +25,10 @@ public:
     explicit DeployJob(DeployOptions options, SecretStore *secrets = nullptr, QObject *parent = nullptr);
     ~DeployJob() override;
 
-    /** Ends a running follow() soon (from any thread). */
+    /**
+     * Ends a running or queued follow() soon (from any thread). Every other action clears the
+     * request when it starts, so call this just before queueing the next action.
+     */
     void cancelFollow() { m_cancel.store(true); }
 
 public slots:
@@ -36,8 +40,21 @@ public slots:
     void emergencyStop();
     /** Records the host key that open() reported as unknown (after the user confirmed it). */
     void acceptHostKeyAndRetry(const QString &localBinary);
+    /**
+     * Connects again and records the target's key only if its fingerprint is `fingerprint` (the
+     * one the user confirmed); reports "trust-host-key". Later actions reuse the session.
+     */
+    void trustHostKey(const QString &fingerprint);
+    /** Replaces the settings (closes the session; the next action connects again). */
+    void setOptions(const ks::deploy::DeployOptions &options);
+    /** Lists the target's serial devices: serialDevices() then finished("list-serial"). */
+    void listSerialDevices();
+    /** Appends a public key line to the target's authorized_keys; reports "install-key". */
+    void installPublicKey(const QString &publicKeyLine);
 
 signals:
+    /** The target's serial devices (after listSerialDevices()). */
+    void serialDevices(const QStringList &devices);
     /** DeployStep as int, 0..1 of the step, a human line. */
     void progress(int step, double fraction, const QString &message);
     /** New output of the remote program. */

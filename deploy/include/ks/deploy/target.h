@@ -18,6 +18,9 @@ struct SshTarget {
     int connectTimeout_ms = 5000; ///< connect and each blocking SSH step
     bool allowSshRsa = false;     ///< accept SHA-1 ssh-rsa host keys of very old targets (weaker)
     bool usePassword = true;      ///< fall back to a password from the SecretStore
+    /** With HostKeyPolicy::AcceptNew: record an unknown key only if its fingerprint is this one
+     *  ("SHA256:...", the one the user confirmed); empty = any unknown key (trust on first use). */
+    std::string acceptedFingerprint;
 
     /** "user@host:port" for messages. */
     std::string display() const { return user + "@" + host + ":" + std::to_string(port); }

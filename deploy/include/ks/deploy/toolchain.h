@@ -11,6 +11,7 @@ enum class ToolchainKind {
     Debian,   ///< Debian/Ubuntu gcc-arm-linux-gnueabi (with libc6-dev-armel-cross)
     NiLinuxRt,///< NI's arm-nilrt-linux-gnueabi-gcc with its cortexa9-vfpv3 sysroot
     Custom,   ///< any other compiler the user named
+    Host,     ///< this machine's own C compiler: a robot program for the virtual Kobuki here
 };
 
 /** A cross compiler setting: everything configurable about it. */
@@ -36,6 +37,13 @@ std::vector<Toolchain> detectToolchains();
 
 /** The first detected toolchain, or an invalid one. */
 Toolchain defaultToolchain();
+
+/**
+ * This machine's C compiler (env CC, else cc/gcc on PATH) as a Host toolchain: buildRobot() then
+ * leaves out the myRIO flags and -static, so the program runs here against the virtual Kobuki.
+ * Invalid when no compiler is found.
+ */
+Toolchain hostToolchain();
 
 /** Severity of a compiler message. */
 enum class MessageSeverity { Error, Warning, Note };

@@ -1,0 +1,5 @@
+# tests/app/deploy: the IDE's Deploy dock end to end (loopback sshd from tests/deploy, virtual Kobuki, kobuki-robot).
+ks_add_gtest(test_app_deploy
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/../gui_test_support.cpp test_deploy_panel.cpp
+  LIBS ks::app_gui ks_test_sshd ks::virtual_kobuki Qt6::Test)
+target_include_directories(test_app_deploy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
