@@ -2,17 +2,23 @@
 #include "ks/deploy/robot_build.h"
 
 #include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDateTime>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QRandomGenerator>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QThread>
 
 #include <algorithm>
 #include <map>
+#include <memory>
+#include <vector>
 
 #include "ks/student_flags.h"
 
@@ -89,6 +95,82 @@ std::map<QString, QString> makeIncludeShims(const QStringList &studentFiles,
         }
     }
     return shims;
+}
+
+/** Key of a cached object: compiler, flags, the source and every header it could include. */
+QString objectKey(const QString &compiler, const QStringList &flags, const QString &source,
+                  const QStringList &headerDirs)
+{
+    QCryptographicHash h(QCryptographicHash::Sha1);
+    h.addData(compiler.toUtf8());
+    h.addData(flags.join('\x1f').toUtf8());
+    auto stamp = [&](const QFileInfo &fi) {
+        h.addData(fi.absoluteFilePath().toUtf8());
+        h.addData(QByteArray::number(fi.size()));
+        h.addData(QByteArray::number(fi.lastModified().toMSecsSinceEpoch()));
+    };
+    stamp(QFileInfo(source));
+    for (const QString &d : headerDirs)
+        for (const QFileInfo &fi : QDir(d).entryInfoList({"*.h"}, QDir::Files, QDir::Name))
+            stamp(fi);
+    return QString::fromLatin1(h.result().toHex().left(16));
+}
+
+/**
+ * Compiles sources missing from cacheDir with `compiler flags -c`, several at a time; returns
+ * the objects in source order, or an empty list when one failed (the caller then builds in one
+ * call, which reports the error as usual).
+ */
+QStringList cachedObjects(const QString &compiler, const QStringList &flags, const QStringList &sources,
+                          const QStringList &headerDirs, const QString &cacheDir, int timeout_ms,
+                          int *reused)
+{
+    QDir().mkpath(cacheDir);
+    QStringList objects;
+    QStringList missing;
+    for (const QString &src : sources) {
+        const QString obj = cacheDir + "/" + QFileInfo(src).completeBaseName() + "-" +
+                            objectKey(compiler, flags, src, headerDirs) + ".o";
+        objects << obj;
+        if (QFileInfo(obj).isFile())
+            ++*reused;
+        else
+            missing << src << obj;
+    }
+    const int parallel = std::max(1, QThread::idealThreadCount());
+    std::vector<std::unique_ptr<QProcess>> running;
+    bool ok = true;
+    auto finishOne = [&](QProcess &p) {
+        if (!p.waitForFinished(timeout_ms))
+            p.kill();
+        const QString obj = p.property("ks_obj").toString();
+        const QString tmp = p.property("ks_tmp").toString();
+        if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
+            ok = false;
+        else if (!QFile::rename(tmp, obj) && !QFileInfo(obj).isFile())   // another build won the race
+            ok = false;
+        QFile::remove(tmp);   // a half-written object never enters the cache
+    };
+    for (int i = 0; i + 1 < missing.size() && ok; i += 2) {
+        if (int(running.size()) >= parallel) {
+            finishOne(*running.front());
+            running.erase(running.begin());
+        }
+        auto p = std::make_unique<QProcess>();
+        p->setProcessChannelMode(QProcess::MergedChannels);
+        // A private temporary name: two builds (warm-up and deploy) may compile the same object.
+        const QString tmp = missing[i + 1] + "." + QString::number(QCoreApplication::applicationPid()) +
+                            "-" + QString::number(QRandomGenerator::global()->generate()) + ".tmp";
+        p->setProperty("ks_obj", missing[i + 1]);
+        p->setProperty("ks_tmp", tmp);
+        p->start(compiler, flags + QStringList{"-c", missing[i], "-o", tmp});
+        if (!p->waitForStarted(10000))
+            ok = false;
+        running.push_back(std::move(p));
+    }
+    for (auto &p : running)
+        finishOne(*p);
+    return ok ? objects : QStringList{};
 }
 
 } // namespace
@@ -232,18 +314,41 @@ RobotBuildResult buildRobot(const RobotBuildRequest &request)
         args << "--sysroot=" + QString::fromStdString(tc.sysroot);
     if (!myRio.isEmpty())
         args << "-DMyRio_1900" << "-DKS_WITH_NI_MYRIO=1";
-    for (const QString &d : includeDirs)
+    // The nav runtime's objects see the same flags, minus the student's include shims.
+    QStringList navFlags = args;
+    QStringList headerDirs;
+    for (const QString &d : includeDirs) {
         args << "-I" + d;
+        if (shims.empty() || d != shimDir.path()) {
+            navFlags << "-I" + d;
+            headerDirs << d;
+        }
+    }
+    QStringList tail;
     const QStringList rule = QString(KS_STUDENT_C_FLAGS).split(' ', Qt::SkipEmptyParts);
     for (int i = 0; i < rule.size(); ++i) {
         if (rule[i] == "-include" && i + 1 < rule.size()) {
-            args << rule[i] << rule[i + 1];
+            tail << rule[i] << rule[i + 1];
             ++i;
         }
     }
     for (const std::string &f : tc.extraFlags)
-        args << QString::fromStdString(f);
-    args << sources;
+        tail << QString::fromStdString(f);
+    args << tail;
+    navFlags << tail;
+    QStringList compiled = sources;
+    if (!request.objectCacheDir.empty()) {
+        QStringList navSources = sources;
+        for (const QString &f : studentFiles)
+            navSources.removeAll(f);
+        const QStringList objects =
+            cachedObjects(QString::fromStdString(tc.compiler), navFlags, navSources, headerDirs,
+                          QString::fromStdString(request.objectCacheDir), request.timeout_ms,
+                          &result.cachedObjects);
+        if (!objects.isEmpty())
+            compiled = studentFiles + objects;
+    }
+    args << compiled;
     const QFileInfo out(QString::fromStdString(request.output));
     QDir().mkpath(out.absolutePath());
     args << "-o" << out.absoluteFilePath() << "-lm";

@@ -127,6 +127,11 @@ signals:
     /** An action ended ("build", "deploy", "stop", "estop", "list-serial", "install-key", ...). */
     void actionFinished(const QString &action, bool ok);
 
+protected:
+    /** The first time the panel is shown, the nav runtime is compiled for the chosen toolchain
+     *  in the background, so the first Deploy compiles only the student's files. */
+    void showEvent(QShowEvent *event) override;
+
 private:
     void buildUi();
     void fillToolchains();
@@ -202,6 +207,7 @@ private:
     QElapsedTimer m_stepClock;
     int m_currentStep = -1;
     double m_clickToRunning_s = -1.0;
+    bool m_warmed = false;
 
     // virtual Kobuki
     VirtualKobukiRun *m_virtual = nullptr;

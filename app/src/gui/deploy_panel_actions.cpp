@@ -6,6 +6,7 @@
 #include "gui/virtual_kobuki_run.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QJsonDocument>
@@ -139,6 +140,26 @@ void DeployPanel::runAction(const QString &action, const QString &argument)
     updateButtons();
 }
 
+void DeployPanel::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    const ks::deploy::Toolchain tc = toolchain();
+    if (m_warmed || !tc.valid())
+        return;
+    m_warmed = true;
+    ks::deploy::RobotBuildRequest req;
+    req.controller = QDir(QString::fromStdString(ks::sim::resourcesDir()))
+                         .filePath(QStringLiteral("controllers/template.c"))
+                         .toStdString();
+    req.toolchain = tc;
+    req.includeSiblings = false;
+    req.objectCacheDir =
+        (QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/robot-objects").toStdString();
+    auto out = std::make_shared<QTemporaryDir>();
+    req.output = out->filePath(QStringLiteral("warm-up")).toStdString();
+    (void)QtConcurrent::run([req, out] { ks::deploy::buildRobot(req); });
+}
+
 void DeployPanel::startBuild(const QString &controllerPath, const ks::deploy::Toolchain &tc,
                              const std::function<void(const QString &)> &then)
 {
@@ -147,6 +168,9 @@ void DeployPanel::startBuild(const QString &controllerPath, const ks::deploy::To
     ks::deploy::RobotBuildRequest req;
     req.controller = controllerPath.toStdString();
     req.toolchain = tc;
+    // The nav runtime is compiled once per toolchain and reused: a deploy compiles the student's files.
+    req.objectCacheDir =
+        (QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/robot-objects").toStdString();
     const QString binary = m_buildDir->filePath(tc.kind == ks::deploy::ToolchainKind::Host
                                                     ? QStringLiteral("kobuki-robot-host")
                                                     : QStringLiteral("kobuki-robot"));
@@ -175,7 +199,10 @@ void DeployPanel::startBuild(const QString &controllerPath, const ks::deploy::To
                     emit actionFinished(QStringLiteral("build"), false);
                     return;
                 }
-                markStep(0, tr("%1 KiB from %2 sources").arg(QFileInfo(binary).size() / 1024).arg(r.sources.size()),
+                markStep(0, tr("%1 KiB, %2 sources (%3 runtime objects reused)")
+                                .arg(QFileInfo(binary).size() / 1024)
+                                .arg(r.sources.size())
+                                .arg(r.cachedObjects),
                          true);
                 emit actionFinished(QStringLiteral("build"), true);
                 then(binary);

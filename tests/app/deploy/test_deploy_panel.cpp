@@ -127,9 +127,22 @@ TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
     ASSERT_TRUE(waitFor([&] { return ks::test::distance(vk.vk.latestRow().pose, start) > 0.05; }, 10000))
         << "after Play the deployed controller must drive the virtual Kobuki" << f.context();
 
+    // A second click while it runs: the runtime objects are cached, the old instance is stopped.
+    QTest::mouseClick(deploy, Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return f.panel->clickToRunning_s() > 0 && !f.panel->busy(); }, 60000))
+        << "deploying again must replace the running program" << f.context();
+    ASSERT_TRUE(f.panel->remoteRunning()) << f.context();
+    std::printf("[ figures  ] panel click -> running again %.2f s (build %s; stop previous %s)\n",
+                f.panel->clickToRunning_s(), f.panel->stepStatus("build").toStdString().c_str(),
+                f.panel->stepStatus("stop-previous").toStdString().c_str());
+    const int pid2 = readText(f.remote + "/kobuki-robot.pid").trimmed().toInt();
+    EXPECT_NE(pid2, pid) << "the new deploy must start a new process";
+    EXPECT_FALSE(alive(pid)) << "deploying again must stop the previous instance (PID " << pid << ")";
+
     f.panel->stopProgram();
     ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000))
         << "Stop must finish" << f.context();
+    EXPECT_FALSE(alive(pid2)) << "after Stop the program (PID " << pid2 << ") must be gone";
     EXPECT_EQ(f.panel->lastError(), "") << "Stop must succeed" << f.context();
     EXPECT_FALSE(alive(pid)) << "after Stop the program (PID " << pid << ") must be gone";
     EXPECT_TRUE(f.panel->logText().contains("stopped")) << f.context();

@@ -21,6 +21,12 @@ struct RobotBuildRequest {
      *  instead of the stubs, so the accelerometer and LEDs work on the robot. */
     std::string myRioLibraryDir;
     int timeout_ms = 120000;  ///< compiler time limit
+    /**
+     * Folder for compiled nav runtime objects: they are compiled once per toolchain and flags
+     * (in parallel) and reused, so a deploy compiles only the student's files. Empty = compile
+     * everything in one call each time.
+     */
+    std::string objectCacheDir;
 };
 
 /** What the build did. */
@@ -31,6 +37,7 @@ struct RobotBuildResult {
     std::vector<std::string> command;        ///< argv of the compiler call
     std::vector<std::string> sources;        ///< every .c compiled
     double elapsed_s = 0.0;
+    int cachedObjects = 0;                   ///< nav objects reused from objectCacheDir
 };
 
 /**
