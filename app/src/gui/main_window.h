@@ -36,6 +36,7 @@ namespace ks::app {
 class BreakpointPanel;
 class ConsolePanel;
 class DebugController;
+class DeployPanel;   // ---- deploy ----
 class DiagnosticsPanel;
 class StateListPanel;
 class TimelinePanel;
@@ -143,6 +144,13 @@ public:
     bool continueFromHere();
     /** F9: a breakpoint on the selected chart element, on the state list's selection, or on the editor's line. */
     void toggleBreakpointAtCursor();
+    // ---- deploy ----
+    /** The Deploy dock (target settings, deploy steps and log, virtual Kobuki). */
+    DeployPanel *deployPanel() const { return m_deployPanel; }
+    /** Saves, builds for the robot and deploys from the Deploy dock (toolbar "Deploy to robot"). */
+    void deployToRobot();
+    /** Saves, then runs the controller against the virtual Kobuki in the current world. */
+    void runOnVirtualKobuki();
 
 signals:
     /** A Grade run finished (score out of maxScore). */
@@ -190,6 +198,11 @@ private:
     void refreshDebugMarks();
     bool debugShouldContinue() const;
     void connectChartDebugging();
+    // ---- deploy ----
+    void createDeploy();
+    void syncDeploySettings();
+    DeployPanel *m_deployPanel = nullptr;
+    QString m_deploySettingsFolder;   ///< workspace whose deploy settings the panel shows
 
     MainWindowOptions m_options;
     Asker m_ask;
