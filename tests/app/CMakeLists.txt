@@ -6,6 +6,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 ks_add_gtest(test_app_gui
   SOURCES gui_test_support.cpp test_workspace.cpp test_editor.cpp test_world_edit.cpp test_run_flow.cpp
           test_requirements.cpp test_chart_tab.cpp
+          test_debug.cpp   # ---- debugging ----
   LIBS ks::app_gui Qt6::Test)
 
 # The real window on a private X server: not blank, and the robot drawn where the simulation says.
@@ -14,3 +15,8 @@ add_test(NAME app_gui_screenshot_xvfb
                  ${PROJECT_BINARY_DIR}/app_gui_screenshot.png)
 set_tests_properties(app_gui_screenshot_xvfb PROPERTIES TIMEOUT 90
                      ENVIRONMENT "KS_RESOURCES_DIR=${PROJECT_SOURCE_DIR}/resources")
+
+# ---- deploy ---- the Deploy dock against a loopback sshd and the virtual Kobuki (own target).
+if(TARGET ks_test_sshd)
+  add_subdirectory(deploy)
+endif()
