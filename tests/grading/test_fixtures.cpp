@@ -27,6 +27,9 @@ struct Expectation {
     std::set<std::string> consequences;  ///< other requirements it fails, each explained in docs/grading.md
 };
 
+/** How ctest names a case (instead of a byte dump of the struct). */
+void PrintTo(const Expectation &e, std::ostream *os) { *os << e.fixture << " in " << e.suite; }
+
 std::string sourceOf(const std::string &fixture)
 {
     if (fixture == "template")
