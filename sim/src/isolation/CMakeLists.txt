@@ -15,4 +15,5 @@ target_compile_definitions(ks_sim PRIVATE
 # live with the debugger's sources but are listed here, next to the worker they talk to.
 target_sources(ks_sim PRIVATE
   ${PROJECT_SOURCE_DIR}/sim/src/debug/isolated_replay.cpp
+  ${PROJECT_SOURCE_DIR}/sim/src/debug/gdb_mi.cpp
 )

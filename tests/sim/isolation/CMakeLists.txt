@@ -1,5 +1,5 @@
 # tests/sim/isolation: student code compiled and run in ks-sim-worker; the headless 'kobuki-studio run'.
-ks_add_gtest(test_sim_isolation SOURCES test_isolation.cpp test_debug_worker.cpp LIBS ks::sim)
+ks_add_gtest(test_sim_isolation SOURCES test_isolation.cpp test_debug_worker.cpp test_gdb_session.cpp LIBS ks::sim)
 add_dependencies(test_sim_isolation ks-sim-worker)
 
 # Scenario tests: the real binary, its exit code and its output.

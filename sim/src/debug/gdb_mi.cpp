@@ -1,0 +1,782 @@
+// gdb/MI: a parser for gdb's machine interface output and a session attached to an isolated worker.
+//
+// Sections: MI parser · process and pipes (POSIX) · GdbSession.
+#include "ks/sim/debug/gdb_mi.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <deque>
+#include <thread>
+
+#if defined(__linux__)
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+extern char **environ;
+#endif
+
+namespace ks::sim::debug {
+
+// ---------------------------------------------------------------------------------------------
+// MI parser
+
+const MiValue *MiValue::get(std::string_view name) const
+{
+    for (const auto &f : fields)
+        if (f.first == name)
+            return &f.second;
+    return nullptr;
+}
+
+std::string MiValue::str(std::string_view name, std::string fallback) const
+{
+    const MiValue *v = get(name);
+    return v && v->kind == Kind::String ? v->text : fallback;
+}
+
+namespace {
+
+class MiParser {
+public:
+    explicit MiParser(std::string_view text) : m_s(text) {}
+
+    bool fail(const std::string &why)
+    {
+        if (m_error.empty())
+            m_error = why + " at column " + std::to_string(m_pos + 1);
+        return false;
+    }
+    const std::string &error() const { return m_error; }
+    bool atEnd() const { return m_pos >= m_s.size(); }
+    char peek() const { return atEnd() ? '\0' : m_s[m_pos]; }
+    bool eat(char c)
+    {
+        if (peek() != c)
+            return false;
+        ++m_pos;
+        return true;
+    }
+
+    bool cstring(std::string *out)
+    {
+        if (!eat('"'))
+            return fail("expected '\"'");
+        out->clear();
+        while (!atEnd()) {
+            char c = m_s[m_pos++];
+            if (c == '"')
+                return true;
+            if (c != '\\') {
+                out->push_back(c);
+                continue;
+            }
+            if (atEnd())
+                break;
+            c = m_s[m_pos++];
+            switch (c) {
+            case 'n': out->push_back('\n'); break;
+            case 't': out->push_back('\t'); break;
+            case 'r': out->push_back('\r'); break;
+            case 'a': out->push_back('\a'); break;
+            case 'b': out->push_back('\b'); break;
+            case 'f': out->push_back('\f'); break;
+            case 'v': out->push_back('\v'); break;
+            case 'e': out->push_back('\x1b'); break;
+            default:
+                if (c >= '0' && c <= '7') {
+                    int v = c - '0';
+                    for (int k = 0; k < 2 && peek() >= '0' && peek() <= '7'; ++k)
+                        v = v * 8 + (m_s[m_pos++] - '0');
+                    out->push_back(static_cast<char>(v));
+                } else {
+                    out->push_back(c);   // \" \\ and anything else: the character itself
+                }
+            }
+        }
+        return fail("unterminated string");
+    }
+
+    bool name(std::string *out)
+    {
+        const size_t start = m_pos;
+        while (!atEnd() && (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_' ||
+                            peek() == '-' || peek() == '.'))
+            ++m_pos;
+        if (m_pos == start)
+            return fail("expected a name");
+        out->assign(m_s.substr(start, m_pos - start));
+        return true;
+    }
+
+    bool result(std::pair<std::string, MiValue> *out, int depth)
+    {
+        return name(&out->first) && (eat('=') || fail("expected '='")) && value(&out->second, depth);
+    }
+
+    bool value(MiValue *out, int depth)
+    {
+        if (depth > 64)
+            return fail("nested too deeply");
+        if (peek() == '"') {
+            out->kind = MiValue::Kind::String;
+            return cstring(&out->text);
+        }
+        if (eat('{')) {
+            out->kind = MiValue::Kind::Tuple;
+            if (eat('}'))
+                return true;
+            do {
+                out->fields.emplace_back();
+                if (!result(&out->fields.back(), depth + 1))
+                    return false;
+            } while (eat(','));
+            return eat('}') || fail("expected '}'");
+        }
+        if (eat('[')) {
+            out->kind = MiValue::Kind::List;
+            if (eat(']'))
+                return true;
+            const bool results = peek() != '"' && peek() != '{' && peek() != '[';
+            do {
+                if (results) {
+                    out->fields.emplace_back();
+                    if (!result(&out->fields.back(), depth + 1))
+                        return false;
+                } else {
+                    out->items.emplace_back();
+                    if (!value(&out->items.back(), depth + 1))
+                        return false;
+                }
+            } while (eat(','));
+            return eat(']') || fail("expected ']'");
+        }
+        return fail("expected a value");
+    }
+
+    size_t pos() const { return m_pos; }
+    void skip(size_t n) { m_pos += n; }
+
+private:
+    std::string_view m_s;
+    size_t m_pos = 0;
+    std::string m_error;
+};
+
+} // namespace
+
+std::optional<MiRecord> parseMiLine(std::string_view line, std::string *error)
+{
+    while (!line.empty() && (line.back() == '\r' || line.back() == '\n'))
+        line.remove_suffix(1);
+    MiRecord rec;
+    if (line == "(gdb)" || line == "(gdb) ") {
+        rec.type = MiRecord::Type::Prompt;
+        return rec;
+    }
+    size_t i = 0;
+    while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i])))
+        ++i;
+    if (i > 0) {
+        if (i > 19) {
+            if (error)
+                *error = "token too long";
+            return std::nullopt;
+        }
+        rec.token = std::stoull(std::string(line.substr(0, i)));
+    }
+    if (i >= line.size()) {
+        if (error)
+            *error = "empty record";
+        return std::nullopt;
+    }
+    const char kind = line[i];
+    MiParser p(line.substr(i + 1));
+    switch (kind) {
+    case '~': case '@': case '&': {
+        rec.type = kind == '~' ? MiRecord::Type::ConsoleStream
+                   : kind == '@' ? MiRecord::Type::TargetStream : MiRecord::Type::LogStream;
+        rec.results.kind = MiValue::Kind::String;
+        if (!p.cstring(&rec.results.text) || !p.atEnd()) {
+            if (error)
+                *error = p.error().empty() ? "text after the string" : p.error();
+            return std::nullopt;
+        }
+        return rec;
+    }
+    case '^': rec.type = MiRecord::Type::Result; break;
+    case '*': rec.type = MiRecord::Type::ExecAsync; break;
+    case '+': rec.type = MiRecord::Type::StatusAsync; break;
+    case '=': rec.type = MiRecord::Type::NotifyAsync; break;
+    default:
+        if (error)
+            *error = std::string("unknown record type '") + kind + "'";
+        return std::nullopt;
+    }
+    rec.results.kind = MiValue::Kind::Tuple;
+    if (!p.name(&rec.klass)) {
+        if (error)
+            *error = p.error();
+        return std::nullopt;
+    }
+    while (p.eat(',')) {
+        rec.results.fields.emplace_back();
+        if (!p.result(&rec.results.fields.back(), 0)) {
+            if (error)
+                *error = p.error();
+            return std::nullopt;
+        }
+    }
+    if (!p.atEnd()) {
+        if (error)
+            *error = "unexpected text after the record";
+        return std::nullopt;
+    }
+    return rec;
+}
+
+std::string miQuote(std::string_view text)
+{
+    std::string out = "\"";
+    for (char c : text) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        default: out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string GdbStop::describe() const
+{
+    std::string where = file.empty() ? (function.empty() ? "an unknown place" : function)
+                                     : file + ":" + std::to_string(line);
+    std::string why = reason;
+    if (reason == "breakpoint-hit")
+        why = "breakpoint " + std::to_string(breakpoint);
+    else if (reason == "end-stepping-range")
+        why = "step";
+    else if (reason == "signal-received")
+        why = signal.empty() ? "signal" : signal;
+    return "stopped at " + where + " (" + why + ")";
+}
+
+// ---------------------------------------------------------------------------------------------
+// GdbSession
+
+struct GdbSession::Impl {
+    int pid = -1;            ///< gdb
+    int in = -1;             ///< gdb's stdin (we write)
+    int out = -1;            ///< gdb's stdout (we read, non-blocking)
+    std::string buffer;
+    uint64_t nextToken = 1;
+    bool running = false;    ///< the inferior runs
+    bool exited = false;     ///< the inferior or gdb is gone
+    bool swallowNextStop = false;   ///< an interrupt we made ourselves
+    std::deque<GdbStop> stops;
+    std::vector<std::string> console;
+    std::map<int, int> hits;
+    std::map<int, GdbFrame> locations;
+    double startTime_s = 0.0;
+    std::string thread = "1";   ///< thread of the last stop (the worker's main thread)
+
+    /** MI's frame selection: --frame needs --thread. */
+    std::string frameOption(int level) const
+    {
+        return "--thread " + thread + " --frame " + std::to_string(level);
+    }
+
+    ~Impl()
+    {
+#if defined(__linux__)
+        if (in >= 0)
+            close(in);
+        if (out >= 0)
+            close(out);
+        if (pid > 0) {
+            int status = 0;
+            for (int k = 0; k < 100; ++k) {
+                if (waitpid(pid, &status, WNOHANG) == pid) {
+                    pid = -1;
+                    break;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            }
+            if (pid > 0) {
+                kill(pid, SIGKILL);
+                waitpid(pid, &status, 0);
+            }
+        }
+#endif
+    }
+
+    bool send(const std::string &line)
+    {
+#if defined(__linux__)
+        const std::string text = line + "\n";
+        size_t done = 0;
+        while (done < text.size()) {
+            const ssize_t n = write(in, text.data() + done, text.size() - done);
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n <= 0) {
+                exited = true;
+                return false;
+            }
+            done += size_t(n);
+        }
+        return true;
+#else
+        (void)line;
+        return false;
+#endif
+    }
+
+    static GdbFrame frameOf(const MiValue &f)
+    {
+        GdbFrame frame;
+        frame.level = std::atoi(f.str("level", "0").c_str());
+        frame.function = f.str("func");
+        frame.file = f.str("fullname", f.str("file"));
+        frame.line = std::atoi(f.str("line", "0").c_str());
+        return frame;
+    }
+
+    void noteBreakpoint(const MiValue &bkpt)
+    {
+        const int number = std::atoi(bkpt.str("number", "0").c_str());
+        if (number <= 0)
+            return;
+        hits[number] = std::atoi(bkpt.str("times", "0").c_str());
+        GdbFrame where;
+        where.file = bkpt.str("fullname", bkpt.str("file"));
+        where.line = std::atoi(bkpt.str("line", "0").c_str());
+        where.function = bkpt.str("func");
+        // A pending breakpoint has no location yet; a multi-location one lists them in `locations`.
+        if (where.file.empty())
+            if (const MiValue *locs = bkpt.get("locations"); locs && !locs->items.empty()) {
+                where.file = locs->items[0].str("fullname", locs->items[0].str("file"));
+                where.line = std::atoi(locs->items[0].str("line", "0").c_str());
+            }
+        if (!where.file.empty())
+            locations[number] = where;
+    }
+
+    /** Handles one record; returns it when it is the result for `token`. */
+    std::optional<MiRecord> handle(const MiRecord &r, uint64_t token)
+    {
+        switch (r.type) {
+        case MiRecord::Type::ConsoleStream:
+        case MiRecord::Type::TargetStream:
+        case MiRecord::Type::LogStream:
+            console.push_back(r.results.text);
+            break;
+        case MiRecord::Type::ExecAsync:
+            if (r.klass == "running") {
+                running = true;
+            } else if (r.klass == "stopped") {
+                running = false;
+                GdbStop stop;
+                stop.reason = r.results.str("reason");
+                if (const MiValue *f = r.results.get("frame")) {
+                    const GdbFrame frame = frameOf(*f);
+                    stop.file = frame.file;
+                    stop.line = frame.line;
+                    stop.function = frame.function;
+                }
+                stop.breakpoint = std::atoi(r.results.str("bkptno", "0").c_str());
+                stop.signal = r.results.str("signal-name");
+                thread = r.results.str("thread-id", thread);
+                if (stop.reason.rfind("exited", 0) == 0)
+                    exited = true;
+                if (swallowNextStop && stop.reason != "breakpoint-hit" && !exited) {
+                    swallowNextStop = false;
+                } else {
+                    swallowNextStop = false;
+                    stops.push_back(stop);
+                }
+            }
+            break;
+        case MiRecord::Type::NotifyAsync:
+            if (r.klass == "breakpoint-modified" || r.klass == "breakpoint-created") {
+                if (const MiValue *b = r.results.get("bkpt"))
+                    noteBreakpoint(*b);
+            } else if (r.klass == "thread-group-exited") {
+                exited = true;
+            }
+            break;
+        case MiRecord::Type::Result:
+            if (r.klass == "exit")
+                exited = true;
+            if (r.token && *r.token == token)
+                return r;
+            break;
+        default:
+            break;
+        }
+        return std::nullopt;
+    }
+
+    /** Reads what gdb printed within `wait_ms`; returns the result record for `token` if it came. */
+    std::optional<MiRecord> pump(int wait_ms, uint64_t token)
+    {
+#if defined(__linux__)
+        pollfd p{out, POLLIN, 0};
+        if (::poll(&p, 1, wait_ms) > 0) {
+            char chunk[65536];
+            for (;;) {
+                const ssize_t n = read(out, chunk, sizeof chunk);
+                if (n > 0) {
+                    buffer.append(chunk, size_t(n));
+                    continue;
+                }
+                if (n == 0) {
+                    exited = true;   // gdb ended
+                }
+                break;
+            }
+        }
+        std::optional<MiRecord> answer;
+        size_t nl;
+        while ((nl = buffer.find('\n')) != std::string::npos) {
+            const std::string line = buffer.substr(0, nl);
+            buffer.erase(0, nl + 1);
+            std::string why;
+            if (auto rec = parseMiLine(line, &why)) {
+                if (auto r = handle(*rec, token); r && !answer)
+                    answer = r;
+            } else if (!line.empty()) {
+                console.push_back(line + "\n");   // not MI (e.g. the inferior's own output)
+            }
+        }
+        return answer;
+#else
+        (void)wait_ms;
+        (void)token;
+        return std::nullopt;
+#endif
+    }
+
+    /** Sends one MI command and waits (at most timeout_s) for its result record. */
+    std::optional<MiRecord> command(const std::string &cmd, double timeout_s = 5.0)
+    {
+        const uint64_t token = nextToken++;
+        if (exited && cmd != "-gdb-exit")
+            return std::nullopt;
+        if (!send(std::to_string(token) + cmd))
+            return std::nullopt;
+        const auto deadline = std::chrono::steady_clock::now() +
+                              std::chrono::duration<double>(timeout_s);
+        while (std::chrono::steady_clock::now() < deadline) {
+            if (auto r = pump(20, token))
+                return r;
+            if (exited && pid < 0)
+                break;
+        }
+        return std::nullopt;
+    }
+
+    /** Stops a running inferior for a command that needs it stopped; true if it was running. */
+    bool pauseForCommand()
+    {
+        if (!running || exited)
+            return false;
+        swallowNextStop = true;
+        command("-exec-interrupt");
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+        while (running && !exited && std::chrono::steady_clock::now() < deadline)
+            pump(20, 0);
+        return true;
+    }
+
+    void resumeAfterCommand(bool wasRunning)
+    {
+        if (wasRunning && !exited)
+            command("-exec-continue");
+    }
+};
+
+GdbSession::GdbSession() : m_impl(std::make_unique<Impl>()) {}
+
+std::unique_ptr<GdbSession> GdbSession::attach(int pid, const GdbOptions &options, std::string *error)
+{
+    auto fail = [&](const std::string &why) -> std::unique_ptr<GdbSession> {
+        if (error)
+            *error = why;
+        return nullptr;
+    };
+#if defined(__linux__)
+    if (pid <= 0)
+        return fail("no worker process to attach to (start the run first)");
+    if (access(options.gdbPath.c_str(), X_OK) != 0)
+        return fail("gdb was not found at " + options.gdbPath + " (install the gdb package)");
+    const auto t0 = std::chrono::steady_clock::now();
+    int toGdb[2], fromGdb[2];
+    if (pipe2(toGdb, O_CLOEXEC) != 0)
+        return fail(std::string("cannot create a pipe: ") + std::strerror(errno));
+    if (pipe2(fromGdb, O_CLOEXEC) != 0) {
+        close(toGdb[0]);
+        close(toGdb[1]);
+        return fail(std::string("cannot create a pipe: ") + std::strerror(errno));
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, toGdb[0], 0);
+    posix_spawn_file_actions_adddup2(&actions, fromGdb[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, fromGdb[1], 2);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    posix_spawnattr_setpgroup(&attr, 0);   // the IDE's Ctrl-C is not gdb's
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+    std::vector<std::string> args = {options.gdbPath, "--interpreter=mi3", "-nx", "-q"};
+    std::vector<char *> argv;
+    for (auto &a : args)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t child = -1;
+    const int rc = posix_spawn(&child, options.gdbPath.c_str(), &actions, &attr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    close(toGdb[0]);
+    close(fromGdb[1]);
+    if (rc != 0) {
+        close(toGdb[1]);
+        close(fromGdb[0]);
+        return fail("cannot start " + options.gdbPath + ": " + std::strerror(rc));
+    }
+    std::unique_ptr<GdbSession> s(new GdbSession);
+    Impl &d = *s->m_impl;
+    d.pid = child;
+    d.in = toGdb[1];
+    d.out = fromGdb[0];
+    fcntl(d.out, F_SETFL, fcntl(d.out, F_GETFL) | O_NONBLOCK);
+
+    const double budget = options.startTimeout_s;
+    // Asynchronous all-stop mode: commands (interrupt) are accepted while the worker runs.
+    for (const char *setup : {"-gdb-set mi-async on", "-gdb-set pagination off", "-gdb-set confirm off",
+                              "-gdb-set breakpoint pending on", "-gdb-set print pretty off"}) {
+        auto r = d.command(setup, budget);
+        if (!r)
+            return fail("gdb did not answer (" + std::string(setup) + ")");
+    }
+    auto r = d.command("-target-attach " + std::to_string(pid), budget);
+    if (!r || r->klass != "done") {
+        std::string why = r ? r->results.str("msg") : "no answer within " + std::to_string(int(budget)) + " s";
+        if (why.find("ptrace") != std::string::npos || why.find("ermission") != std::string::npos)
+            why += " (ptrace is not permitted: check /proc/sys/kernel/yama/ptrace_scope or the container's "
+                   "CAP_SYS_PTRACE, and that the run was started with RunSpec::debuggable)";
+        return fail("gdb cannot attach to the worker " + std::to_string(pid) + ": " + why);
+    }
+    // Attaching stops the worker; the stop is ours, not the student's.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(budget);
+    while (d.stops.empty() && std::chrono::steady_clock::now() < deadline)
+        d.pump(20, 0);
+    d.stops.clear();
+    d.running = false;
+    auto c = d.command("-exec-continue", budget);
+    if (!c || c->klass != "running")
+        return fail("gdb could not resume the worker after attaching");
+    d.startTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+#else
+    (void)pid;
+    (void)options;
+    return fail("source-level debugging needs gdb on Linux; it is not available on this platform");
+#endif
+}
+
+GdbSession::~GdbSession()
+{
+    Impl &d = *m_impl;
+    if (!d.exited && d.pid > 0) {
+        d.pauseForCommand();
+        d.command("-target-detach", 2.0);   // removes the breakpoints; the worker runs on
+    }
+    if (d.pid > 0)
+        d.send("-gdb-exit");
+}
+
+int GdbSession::insertBreakpoint(const std::string &file, int line, std::string *error)
+{
+    Impl &d = *m_impl;
+    const bool wasRunning = d.pauseForCommand();
+    auto r = d.command("-break-insert -f " + miQuote(file + ":" + std::to_string(line)));
+    d.resumeAfterCommand(wasRunning);
+    if (!r || r->klass != "done") {
+        if (error)
+            *error = r ? r->results.str("msg") : "gdb did not answer";
+        return 0;
+    }
+    const MiValue *b = r->results.get("bkpt");
+    if (!b) {
+        if (error)
+            *error = "gdb created no breakpoint";
+        return 0;
+    }
+    d.noteBreakpoint(*b);
+    return std::atoi(b->str("number", "0").c_str());
+}
+
+bool GdbSession::removeBreakpoint(int number)
+{
+    Impl &d = *m_impl;
+    const bool wasRunning = d.pauseForCommand();
+    auto r = d.command("-break-delete " + std::to_string(number));
+    d.resumeAfterCommand(wasRunning);
+    d.locations.erase(number);
+    d.hits.erase(number);
+    return r && r->klass == "done";
+}
+
+bool GdbSession::enableBreakpoint(int number, bool enabled)
+{
+    Impl &d = *m_impl;
+    const bool wasRunning = d.pauseForCommand();
+    auto r = d.command((enabled ? "-break-enable " : "-break-disable ") + std::to_string(number));
+    d.resumeAfterCommand(wasRunning);
+    return r && r->klass == "done";
+}
+
+std::optional<GdbFrame> GdbSession::breakpointLocation(int number) const
+{
+    auto it = m_impl->locations.find(number);
+    if (it == m_impl->locations.end())
+        return std::nullopt;
+    return it->second;
+}
+
+int GdbSession::hitCount(int number) const
+{
+    auto it = m_impl->hits.find(number);
+    return it == m_impl->hits.end() ? 0 : it->second;
+}
+
+std::optional<GdbStop> GdbSession::poll()
+{
+    Impl &d = *m_impl;
+    d.pump(0, 0);
+    if (d.stops.empty())
+        return std::nullopt;
+    GdbStop s = d.stops.front();
+    d.stops.pop_front();
+    return s;
+}
+
+bool GdbSession::stopped() const
+{
+    return !m_impl->running && !m_impl->exited;
+}
+
+bool GdbSession::continueRun()
+{
+    auto r = m_impl->command("-exec-continue");
+    return r && r->klass == "running";
+}
+
+bool GdbSession::stepOver()
+{
+    auto r = m_impl->command("-exec-next");
+    return r && r->klass == "running";
+}
+
+bool GdbSession::stepInto()
+{
+    auto r = m_impl->command("-exec-step");
+    return r && r->klass == "running";
+}
+
+bool GdbSession::interrupt()
+{
+    auto r = m_impl->command("-exec-interrupt");
+    return r && r->klass == "done";
+}
+
+std::vector<GdbFrame> GdbSession::frames()
+{
+    std::vector<GdbFrame> out;
+    auto r = m_impl->command("-stack-list-frames --thread " + m_impl->thread);
+    if (!r || r->klass != "done")
+        return out;
+    if (const MiValue *stack = r->results.get("stack"))
+        for (const auto &f : stack->fields)
+            out.push_back(Impl::frameOf(f.second));
+    return out;
+}
+
+std::vector<GdbVariable> GdbSession::locals(int level)
+{
+    std::vector<GdbVariable> out;
+    auto r = m_impl->command("-stack-list-variables " + m_impl->frameOption(level) + " --all-values");
+    if (!r || r->klass != "done")
+        return out;
+    if (const MiValue *vars = r->results.get("variables"))
+        for (const MiValue &v : vars->items)
+            out.push_back(GdbVariable{v.str("name"), v.str("value"), v.str("type")});
+    return out;
+}
+
+std::optional<GdbVariable> GdbSession::evaluate(const std::string &expression, int level, std::string *error)
+{
+    auto r = m_impl->command("-data-evaluate-expression " + m_impl->frameOption(level) + " " +
+                             miQuote(expression));
+    if (!r || r->klass != "done") {
+        if (error)
+            *error = r ? r->klass + ": " + r->results.str("msg") : "gdb did not answer";
+        return std::nullopt;
+    }
+    return GdbVariable{expression, r->results.str("value"), {}};
+}
+
+std::vector<GdbVariable> GdbSession::statics()
+{
+    std::vector<GdbVariable> out;
+    const std::vector<GdbFrame> stack = frames();
+    if (stack.empty() || stack[0].file.empty())
+        return out;
+    const std::string file = stack[0].file;
+    auto r = m_impl->command("-symbol-info-variables");
+    if (!r || r->klass != "done")
+        return out;
+    const MiValue *symbols = r->results.get("symbols");
+    const MiValue *debug = symbols ? symbols->get("debug") : nullptr;
+    if (!debug)
+        return out;
+    for (const MiValue &entry : debug->items) {
+        if (entry.str("fullname", entry.str("filename")) != file)
+            continue;
+        if (const MiValue *list = entry.get("symbols"))
+            for (const MiValue &sym : list->items) {
+                const std::string name = sym.str("name");
+                if (auto v = evaluate(name, 0))
+                    out.push_back(GdbVariable{name, v->value, sym.str("type")});
+            }
+    }
+    return out;
+}
+
+std::vector<std::string> GdbSession::takeConsole()
+{
+    m_impl->pump(0, 0);
+    std::vector<std::string> out;
+    out.swap(m_impl->console);
+    return out;
+}
+
+bool GdbSession::alive() const
+{
+    return !m_impl->exited;
+}
+
+double GdbSession::startTime_s() const
+{
+    return m_impl->startTime_s;
+}
+
+} // namespace ks::sim::debug
