@@ -734,29 +734,15 @@ std::optional<GdbVariable> GdbSession::evaluate(const std::string &expression, i
     return GdbVariable{expression, r->results.str("value"), {}};
 }
 
-std::vector<GdbVariable> GdbSession::statics()
+std::vector<GdbVariable> GdbSession::statics(const std::vector<std::string> &names)
 {
     std::vector<GdbVariable> out;
-    const std::vector<GdbFrame> stack = frames();
-    if (stack.empty() || stack[0].file.empty())
-        return out;
-    const std::string file = stack[0].file;
-    auto r = m_impl->command("-symbol-info-variables");
-    if (!r || r->klass != "done")
-        return out;
-    const MiValue *symbols = r->results.get("symbols");
-    const MiValue *debug = symbols ? symbols->get("debug") : nullptr;
-    if (!debug)
-        return out;
-    for (const MiValue &entry : debug->items) {
-        if (entry.str("fullname", entry.str("filename")) != file)
-            continue;
-        if (const MiValue *list = entry.get("symbols"))
-            for (const MiValue &sym : list->items) {
-                const std::string name = sym.str("name");
-                if (auto v = evaluate(name, 0))
-                    out.push_back(GdbVariable{name, v->value, sym.str("type")});
-            }
+    for (const std::string &name : names) {
+        auto v = evaluate(name, 0);
+        if (!v)
+            v = evaluate("KobukiNavigationStatechart::" + name, 0);
+        if (v)
+            out.push_back(GdbVariable{name, v->value, {}});
     }
     return out;
 }

@@ -11,6 +11,7 @@ ks_add_gtest(test_sim_debug
     test_session.cpp
     test_recording_sim.cpp
     test_timeline.cpp
+    test_gdb_mi.cpp
     controller_fixture.cpp
     fake_kobuki.cpp
   LIBS ks::sim)

@@ -5,8 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
+
+#include <unistd.h>
 
 #include "ks/sim/debug/gdb_mi.h"
 #include "ks/sim/isolated_run.h"
@@ -49,9 +52,22 @@ std::optional<debug::GdbStop> waitForStop(debug::GdbSession &gdb, InteractiveRun
 
 TEST(GdbSession, ABreakpointOnAControllerLineStopsTheWorkerShowsItsVariablesAndContinues)
 {
+    // The template with a file-scope static that counts the sides (gdb lists file-scope statics).
+    const fs::path dir = fs::temp_directory_path() / ("ks-gdb-test-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path source = dir / "controller.c";
+    {
+        std::ifstream in(kTemplate);
+        std::ostringstream text;
+        text << in.rdbuf();
+        std::string c = text.str();
+        c.replace(c.find("#define TURN_ANGLE_DEG 90"), 25, "#define TURN_ANGLE_DEG 90\nstatic int sidesDone = 0;");
+        c.replace(c.find("            state = TURN;"), 25, "            state = TURN;\n            ++sidesDone;");
+        std::ofstream(source) << c;
+    }
     BuildOptions options;
     options.extraFlags = {"-O0"};   // what the IDE builds for a debug run: every local readable
-    ControllerBuild b = buildController(fs::absolute(kTemplate).string(), options);
+    ControllerBuild b = buildController(source.string(), options);
     ASSERT_TRUE(b.ok) << b.compilerOutput;
     RunSpec spec;
     spec.worldPath = (fs::path(resourcesDir()) / "worlds" / "empty.json").string();
@@ -66,9 +82,9 @@ TEST(GdbSession, ABreakpointOnAControllerLineStopsTheWorkerShowsItsVariablesAndC
     auto gdb = debug::GdbSession::attach(run.workerPid(), {}, &error);
     ASSERT_TRUE(gdb) << error;
     // The DRIVE -> TURN guard's body: reached when the first 250 mm side is done.
-    const int line = lineOf(kTemplate, "state = TURN;");
+    const int line = lineOf(source, "state = TURN;");
     ASSERT_GT(line, 0);
-    const int bp = gdb->insertBreakpoint(fs::absolute(kTemplate).string(), line, &error);
+    const int bp = gdb->insertBreakpoint(source.string(), line, &error);
     ASSERT_GT(bp, 0) << error;
     std::vector<TraceRow> rows = run.advance(400);
     const auto stop = waitForStop(*gdb, run, &rows);
@@ -77,7 +93,7 @@ TEST(GdbSession, ABreakpointOnAControllerLineStopsTheWorkerShowsItsVariablesAndC
     std::printf("[ figures ] gdb attach %.3f s, attach to first stop %.3f s\n", gdb->startTime_s(), firstStop_s);
     EXPECT_EQ(stop->reason, "breakpoint-hit");
     EXPECT_EQ(stop->breakpoint, bp);
-    EXPECT_EQ(fs::path(stop->file), fs::absolute(kTemplate)) << "gdb names the student's own file, not the build copy";
+    EXPECT_EQ(fs::path(stop->file), source) << "gdb names the student's own file, not the build copy";
     EXPECT_EQ(stop->line, line);
     EXPECT_EQ(stop->function, "KobukiNavigationStatechart");
     EXPECT_EQ(gdb->hitCount(bp), 1);
@@ -94,10 +110,24 @@ TEST(GdbSession, ABreakpointOnAControllerLineStopsTheWorkerShowsItsVariablesAndC
     const auto distance = gdb->evaluate("netDistance - distanceAtManeuverStart");
     ASSERT_TRUE(distance);
     EXPECT_GE(std::stoi(distance->value), 250) << "the guard holds: a side of 250 mm is done";
-    bool sawLocal = false;
-    for (const auto &v : gdb->locals())
+    bool sawLocal = false, sawFunctionStatic = false;
+    for (const auto &v : gdb->locals()) {
         sawLocal |= v.name == "leftWheelSpeed";
+        sawFunctionStatic |= v.name == "state" && v.value == "DRIVE";
+    }
     EXPECT_TRUE(sawLocal) << "locals of the controller call should be listed";
+    EXPECT_TRUE(sawFunctionStatic) << "function-statics are listed with the locals";
+    std::vector<std::string> names = run.variableNames();
+    names.push_back("state");
+    EXPECT_NE(std::find(names.begin(), names.end(), "sidesDone"), names.end())
+        << "the worker reports the file-scope static sidesDone";
+    std::map<std::string, std::string> statics;
+    for (const auto &v : gdb->statics(names))
+        statics[v.name] = v.value;
+    EXPECT_EQ(statics["sidesDone"], "0") << "the file-scope static is still 0 before the first turn";
+    EXPECT_EQ(statics["state"], "DRIVE");
+    EXPECT_EQ(statics["unpausedState"], "DRIVE");
+    EXPECT_EQ(gdb->statics({"noSuchVariable"}).size(), 0u);
 
     // The worker sits at the breakpoint: no watchdog, no wall guard ends it.
     std::this_thread::sleep_for(std::chrono::milliseconds(3500));
@@ -137,6 +167,7 @@ TEST(GdbSession, ABreakpointOnAControllerLineStopsTheWorkerShowsItsVariablesAndC
     EXPECT_FALSE(run.ended()) << "detaching gdb must leave the worker running: " << run.outcome().message;
     run.stop();
     discardBuild(b);
+    fs::remove_all(dir);
 }
 
 TEST(GdbSession, AttachingToNoProcessIsAClearError)

@@ -139,8 +139,14 @@ public:
     /** Value of any C expression in frame `level` (e.g. a static: "state", "angleAtManeuverStart"). */
     std::optional<GdbVariable> evaluate(const std::string &expression, int level = 0,
                                         std::string *error = nullptr);
-    /** The controller's statics and globals in the current frame's file (names from gdb). */
-    std::vector<GdbVariable> statics();
+    /**
+     * The controller's statics `names` (e.g. InteractiveRun::variableNames() plus "state"), each
+     * evaluated in the innermost frame, else as a function-static of KobukiNavigationStatechart
+     * (`KobukiNavigationStatechart::state`), so both file-scope and function statics read from
+     * any frame. Names gdb cannot evaluate are left out. (Asking gdb for every variable of the
+     * process would scan the whole worker's debug information: seconds.)
+     */
+    std::vector<GdbVariable> statics(const std::vector<std::string> &names);
 
     /** Everything gdb printed on its console streams (for a debugger console pane). */
     std::vector<std::string> takeConsole();
