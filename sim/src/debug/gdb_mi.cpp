@@ -561,7 +561,7 @@ std::unique_ptr<GdbSession> GdbSession::attach(int pid, const GdbOptions &option
     const double budget = options.startTimeout_s;
     // Asynchronous all-stop mode: commands (interrupt) are accepted while the worker runs.
     for (const char *setup : {"-gdb-set mi-async on", "-gdb-set pagination off", "-gdb-set confirm off",
-                              "-gdb-set breakpoint pending on", "-gdb-set print pretty off"}) {
+                              "-gdb-set breakpoint pending on", "-gdb-set print pretty off", "-gdb-set index-cache enabled on"}) {
         auto r = d.command(setup, budget);
         if (!r)
             return fail("gdb did not answer (" + std::string(setup) + ")");
