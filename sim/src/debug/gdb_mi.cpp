@@ -415,6 +415,8 @@ struct GdbSession::Impl {
         case MiRecord::Type::Result:
             if (r.klass == "exit")
                 exited = true;
+            if (r.klass == "running")
+                running = true;   // *running may come later; the target runs from now on
             if (r.token && *r.token == token)
                 return r;
             break;
@@ -465,7 +467,10 @@ struct GdbSession::Impl {
     }
 
     /** Sends one MI command and waits (at most timeout_s) for its result record. */
-    std::optional<MiRecord> command(const std::string &cmd, double timeout_s = 5.0)
+    /** gdb may be slow (reading debug information, writing its index cache) on a loaded machine. */
+    static constexpr double kTimeout_s = 15.0;
+
+    std::optional<MiRecord> command(const std::string &cmd, double timeout_s = kTimeout_s)
     {
         const uint64_t token = nextToken++;
         if (exited && cmd != "-gdb-exit")
@@ -490,9 +495,10 @@ struct GdbSession::Impl {
             return false;
         swallowNextStop = true;
         command("-exec-interrupt");
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeout_s);
         while (running && !exited && std::chrono::steady_clock::now() < deadline)
             pump(20, 0);
+        swallowNextStop = false;   // never swallow a later, real stop
         return true;
     }
 
