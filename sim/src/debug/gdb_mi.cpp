@@ -239,6 +239,7 @@ std::optional<MiRecord> parseMiLine(std::string_view line, std::string *error)
     return rec;
 }
 
+// Like the JSON writer's quote(), but MI strings are C strings (control characters as C escapes).
 std::string miQuote(std::string_view text)
 {
     std::string out = "\"";
@@ -247,6 +248,7 @@ std::string miQuote(std::string_view text)
         case '"': out += "\\\""; break;
         case '\\': out += "\\\\"; break;
         case '\n': out += "\\n"; break;
+        case '\r': out += "\\r"; break;
         case '\t': out += "\\t"; break;
         default: out += c;
         }
@@ -680,23 +682,16 @@ bool GdbSession::stopped() const
     return !m_impl->running && !m_impl->exited;
 }
 
-bool GdbSession::continueRun()
-{
-    auto r = m_impl->command("-exec-continue");
-    return r && r->klass == "running";
-}
+namespace {
 
-bool GdbSession::stepOver()
-{
-    auto r = m_impl->command("-exec-next");
-    return r && r->klass == "running";
-}
+/** An execution command's answer: gdb resumed the worker. */
+bool resumed(const std::optional<MiRecord> &r) { return r && r->klass == "running"; }
 
-bool GdbSession::stepInto()
-{
-    auto r = m_impl->command("-exec-step");
-    return r && r->klass == "running";
-}
+} // namespace
+
+bool GdbSession::continueRun() { return resumed(m_impl->command("-exec-continue")); }
+bool GdbSession::stepOver() { return resumed(m_impl->command("-exec-next")); }
+bool GdbSession::stepInto() { return resumed(m_impl->command("-exec-step")); }
 
 bool GdbSession::interrupt()
 {
