@@ -27,9 +27,9 @@ namespace ks::sim::debug {
 
 const MiValue *MiValue::get(std::string_view name) const
 {
-    for (const auto &f : fields)
-        if (f.first == name)
-            return &f.second;
+    for (const MiField &f : fields)
+        if (f.name == name)
+            return &f.value;
     return nullptr;
 }
 
@@ -113,9 +113,9 @@ public:
         return true;
     }
 
-    bool result(std::pair<std::string, MiValue> *out, int depth)
+    bool result(MiField *out, int depth)
     {
-        return name(&out->first) && (eat('=') || fail("expected '='")) && value(&out->second, depth);
+        return name(&out->name) && (eat('=') || fail("expected '='")) && value(&out->value, depth);
     }
 
     bool value(MiValue *out, int depth)
@@ -706,8 +706,8 @@ std::vector<GdbFrame> GdbSession::frames()
     if (!r || r->klass != "done")
         return out;
     if (const MiValue *stack = r->results.get("stack"))
-        for (const auto &f : stack->fields)
-            out.push_back(Impl::frameOf(f.second));
+        for (const MiField &f : stack->fields)
+            out.push_back(Impl::frameOf(f.value));
     return out;
 }
 

@@ -59,8 +59,8 @@ TEST(MiParser, ListsOfResultsAndEmptyContainersParse)
     const MiValue *stack = r.results.get("stack");
     ASSERT_TRUE(stack);
     ASSERT_EQ(stack->fields.size(), 2u) << "a list of results keeps its names";
-    EXPECT_EQ(stack->fields[0].first, "frame");
-    EXPECT_EQ(stack->fields[1].second.str("func"), "g");
+    EXPECT_EQ(stack->fields[0].name, "frame");
+    EXPECT_EQ(stack->fields[1].value.str("func"), "g");
     EXPECT_EQ(r.results.get("empty")->kind, MiValue::Kind::Tuple);
     EXPECT_TRUE(r.results.get("none")->items.empty());
     const MiRecord s = parsed("^done,names=[\"a\",\"b\"]");

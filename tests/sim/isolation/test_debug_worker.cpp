@@ -307,7 +307,7 @@ TEST(HotSwap, AnEditedGuardTakesOverFromTheNextTickWithTheStateCarried)
     ASSERT_GT(newTurn, firstTurn) << "the edited controller should turn later";
     EXPECT_GE(swapped.rows[newTurn].netDistance - swapped.rows[14].netDistance, 490)
         << "the first side of the edited controller should be 500 mm long";
-    std::printf("[ figures ] swap latency %.2f ms\n", swapped.swap.latency_s * 1000.0);
+    std::printf("[ figures ] swap latency incl. 18 pending ticks %.2f ms\n", swapped.swap.latency_s * 1000.0);
     discardBuild(oldBuild);
     discardBuild(newBuild);
 }
@@ -338,7 +338,7 @@ TEST(HotSwap, ABrokenOrChangedSwapIsReportedAndTheOldControllerKeepsRunning)
     InteractiveRun run(oldBuild, interactiveSpec());
     ASSERT_TRUE(run.start(nullptr));
     Rows got;
-    got.advance(run, 5);
+    got.runTo(run, 5);   // nothing pending: the swap's latency is the worker's own
     ControllerBuild missing = oldBuild;
     missing.modulePath = "/nonexistent/controller.so";
     std::string report;
@@ -346,6 +346,8 @@ TEST(HotSwap, ABrokenOrChangedSwapIsReportedAndTheOldControllerKeepsRunning)
     EXPECT_NE(report.find("cannot load the new controller"), std::string::npos) << report;
     SwapResult r;
     ASSERT_TRUE(run.swapController(newBuild, &report, &r)) << report;
+    std::printf("[ figures ] swap latency with no ticks pending %.2f ms\n", r.latency_s * 1000.0);
+    EXPECT_EQ(r.atTick, 5u);
     EXPECT_NE(report.find("angleAtManeuverStart: size changed (4 -> 8 bytes"), std::string::npos) << report;
     EXPECT_NE(report.find("turns: new variable"), std::string::npos) << report;
     got.runTo(run, 10);

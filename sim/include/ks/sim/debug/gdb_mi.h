@@ -18,18 +18,26 @@ namespace ks::sim::debug {
 
 // ---- MI output parser --------------------------------------------------------------------
 
+struct MiField;
+
 /** An MI value: a c-string, a tuple {a=..,b=..} or a list [..] (of values or of results). */
 struct MiValue {
     enum class Kind { String, Tuple, List };
     Kind kind = Kind::String;
     std::string text;                                           ///< String: unescaped
-    std::vector<std::pair<std::string, MiValue>> fields;        ///< Tuple, or List of results (name=value)
+    std::vector<MiField> fields;                                ///< Tuple, or List of results (name=value)
     std::vector<MiValue> items;                                 ///< List of values
 
     /** Tuple field (or result in a list) by name; nullptr when absent. */
     const MiValue *get(std::string_view name) const;
     /** String value of field `name`, or `fallback`. */
     std::string str(std::string_view name, std::string fallback = {}) const;
+};
+
+/** One `name=value` result of a tuple or list. */
+struct MiField {
+    std::string name;
+    MiValue value;
 };
 
 /** One line of MI output. */
