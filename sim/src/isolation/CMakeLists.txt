@@ -16,4 +16,5 @@ target_compile_definitions(ks_sim PRIVATE
 target_sources(ks_sim PRIVATE
   ${PROJECT_SOURCE_DIR}/sim/src/debug/isolated_replay.cpp
   ${PROJECT_SOURCE_DIR}/sim/src/debug/gdb_mi.cpp
+  ${PROJECT_SOURCE_DIR}/sim/src/debug/worker_source.cpp
 )

@@ -10,6 +10,9 @@
 #include <thread>
 
 #include "ks/sim/debug/isolated_replay.h"
+#include "ks/sim/debug/session.h"
+#include "ks/sim/debug/state_probe.h"
+#include "ks/sim/debug/worker_source.h"
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/world.h"
 
@@ -483,6 +486,68 @@ TEST(IsolatedBreak, ABreakAtTwoSecondsOfATenMinuteRunSimulatesOnlyAFewSeconds)
     EXPECT_EQ(missed.outcome.end, RunEnd::Completed) << missed.outcome.message;
     EXPECT_EQ(missed.stop.rowsSeen, 125u) << "a break that never holds sees the whole run";
     discardBuild(b);
+}
+
+// ---- DebugSession on a worker --------------------------------------------------------------
+
+TEST(WorkerSource, ADebugSessionStopsStepsRewindsAndSwapsWithTheControllerInAWorker)
+{
+    TempFolder dir;
+    ControllerBuild oldBuild = mustBuild(dir.write("old/controller.c", readText(kTemplate)));
+    ControllerBuild newBuild = mustBuild(dir.write("new/controller.c",
+                                                   templateWith("#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500")));
+    ASSERT_TRUE(oldBuild.ok && newBuild.ok);
+    std::string why;
+    debug::ExprOptions options;
+    options.stateNames = {"INITIAL", "PAUSE_WAIT_BUTTON_RELEASE", "UNPAUSE_WAIT_BUTTON_PRESS",
+                          "UNPAUSE_WAIT_BUTTON_RELEASE", "DRIVE", "TURN"};
+    options.variables = debug::declaredVariables(oldBuild.sourcePath, oldBuild.modulePath, &why);
+    ASSERT_FALSE(options.variables.empty()) << why;
+    RunSpec base = interactiveSpec();
+    for (const auto &v : options.variables)
+        base.variables.push_back(v.name);
+
+    debug::Recording rec;
+    Diagnostics diagnostics;
+    rec.world = *loadWorld(base.worldPath, diagnostics);
+    rec.config = base.config;
+    rec.addInput(10, 0, true);
+    rec.addInput(13, 0, false);
+    int sources = 0;
+    debug::DebugSession session(rec, [&](const debug::Recording &r) {
+        ++sources;
+        return std::make_unique<debug::WorkerSource>(oldBuild, debug::replaySpec(r, base));
+    }, options);
+    debug::ExprError error;
+    const int turnStarts = session.breakpoints().addCondition("state == TURN && angleAtManeuverStart == netAngle", &error);
+    ASSERT_GT(turnStarts, 0) << error.message;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto hits = session.run(500);
+    ASSERT_EQ(hits.size(), 1u) << "the session should stop where the first turn starts";
+    const uint32_t hitTick = session.rows().back().tick;
+    std::printf("[ figures ] WorkerSource: %.1f us per tick (one round trip each, incl. worker start)\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e6 / (hitTick + 1));
+    EXPECT_EQ(session.rows().back().state, kTurn);
+    EXPECT_EQ(session.rows()[hitTick - 1].state, kDrive);
+    ASSERT_EQ(session.variables().size(), options.variables.size()) << "variables come from the worker";
+
+    session.step();
+    EXPECT_EQ(session.nextTick(), hitTick + 2) << "step runs exactly one tick";
+
+    // Rewind 10 ticks before the turn, swap in the edited code, go on: no turn at the old tick.
+    const uint32_t k = hitTick - 10;
+    std::string report;
+    ASSERT_TRUE(session.rewindTo(k, [&](debug::TickSource &source) {
+        EXPECT_TRUE(static_cast<debug::WorkerSource &>(source).swapController(newBuild, &report)) << report;
+    }));
+    EXPECT_EQ(sources, 2) << "a rewind starts a fresh worker";
+    EXPECT_EQ(session.nextTick(), k + 1);
+    session.breakpoints().setEnabled(turnStarts, false);
+    session.run(hitTick + 5 - session.nextTick());
+    EXPECT_EQ(session.rows()[hitTick].state, kDrive) << "the edited guard keeps driving where the old code turned";
+    EXPECT_NE(report.find("carried: state"), std::string::npos) << report;
+    discardBuild(oldBuild);
+    discardBuild(newBuild);
 }
 
 } // namespace
