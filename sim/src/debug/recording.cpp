@@ -29,12 +29,15 @@ void runTicks(const std::vector<InputEvent> &inputs, uint32_t first, uint64_t la
 {
     auto next = std::lower_bound(inputs.begin(), inputs.end(), first,
                                  [](const InputEvent &e, uint32_t t) { return e.tick < t; });
-    for (uint64_t k = first; k <= last; ++k) {
+    for (uint64_t k = first; k <= last;) {
         while (next != inputs.end() && next->tick == k) {
             source.setButton(next->button, next->down);
             ++next;
         }
-        rows->push_back(source.tick());
+        // Every tick up to the next input (or the end) in one go.
+        const uint64_t until = next != inputs.end() && next->tick <= last ? next->tick : last + 1;
+        source.tickMany(static_cast<uint32_t>(until - k), rows);
+        k = until;
     }
 }
 

@@ -41,7 +41,6 @@ TraceRow WorkerSource::tick()
     std::vector<RowVariables> values;
     std::vector<TraceRow> rows = m_run->advance(1, &values);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(m_tickTimeout_s);
-    int spins = 0;
     while (rows.empty()) {
         if (m_run->ended()) {
             rows = m_run->poll(&values);
@@ -51,14 +50,56 @@ TraceRow WorkerSource::tick()
         }
         if (std::chrono::steady_clock::now() > deadline)
             return failed("the worker did not produce a tick within 10 s");
-        // A tick takes microseconds: spin briefly, then yield the core.
-        if (++spins > 50)
-            std::this_thread::sleep_for(std::chrono::microseconds(20));
+        // Yield the core at once: on a 2-core machine the worker may need this one.
+        std::this_thread::sleep_for(std::chrono::microseconds(20));
         rows = m_run->poll(&values);
     }
     m_last = rows.back();
     m_values = values.empty() ? RowVariables{} : values.back();
     return m_last;
+}
+
+void WorkerSource::tickMany(uint32_t n, std::vector<TraceRow> *rows)
+{
+    if (n == 0)
+        return;
+    if (!m_error.empty() || n == 1) {
+        rows->push_back(tick());
+        if (n > 1)
+            tickMany(n - 1, rows);
+        return;
+    }
+    std::vector<RowVariables> values;
+    std::vector<TraceRow> got = m_run->advance(n, &values);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(m_tickTimeout_s);
+    while (got.size() < n) {
+        std::vector<RowVariables> v;
+        std::vector<TraceRow> more = m_run->poll(&v);
+        got.insert(got.end(), more.begin(), more.end());
+        values.insert(values.end(), v.begin(), v.end());
+        if (got.size() >= n)
+            break;
+        if (m_run->ended() || std::chrono::steady_clock::now() > deadline) {
+            more = m_run->poll(&v);
+            got.insert(got.end(), more.begin(), more.end());
+            values.insert(values.end(), v.begin(), v.end());
+            if (got.size() >= n)
+                break;
+            m_error = m_run->ended() ? m_run->outcome().message : "the worker did not produce the ticks within 10 s";
+            if (!got.empty()) {
+                m_last = got.back();
+                m_values = values.empty() ? RowVariables{} : values.back();
+            }
+            rows->insert(rows->end(), got.begin(), got.end());
+            for (size_t k = got.size(); k < n; ++k)
+                rows->push_back(tick());   // fault rows (see tick())
+            return;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+    m_last = got.back();
+    m_values = values.empty() ? RowVariables{} : values.back();
+    rows->insert(rows->end(), got.begin(), got.end());
 }
 
 void WorkerSource::setButton(int button, bool down)

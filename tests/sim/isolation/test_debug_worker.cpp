@@ -521,26 +521,32 @@ TEST(WorkerSource, ADebugSessionStopsStepsRewindsAndSwapsWithTheControllerInAWor
     debug::ExprError error;
     const int turnStarts = session.breakpoints().addCondition("state == TURN && angleAtManeuverStart == netAngle", &error);
     ASSERT_GT(turnStarts, 0) << error.message;
-    const auto t0 = std::chrono::steady_clock::now();
     const auto hits = session.run(500);
     ASSERT_EQ(hits.size(), 1u) << "the session should stop where the first turn starts";
     const uint32_t hitTick = session.rows().back().tick;
-    std::printf("[ figures ] WorkerSource: %.1f us per tick (one round trip each, incl. worker start)\n",
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e6 / (hitTick + 1));
     EXPECT_EQ(session.rows().back().state, kTurn);
     EXPECT_EQ(session.rows()[hitTick - 1].state, kDrive);
     ASSERT_EQ(session.variables().size(), options.variables.size()) << "variables come from the worker";
 
+    const auto t0 = std::chrono::steady_clock::now();
     session.step();
     EXPECT_EQ(session.nextTick(), hitTick + 2) << "step runs exactly one tick";
+    for (int n = 0; n < 19; ++n)
+        session.step();
+    std::printf("[ figures ] WorkerSource: %.1f us per step (one round trip each)\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e6 / 20);
 
+    const auto r0 = std::chrono::steady_clock::now();
+    session.rewindTo(hitTick + 20);
+    std::printf("[ figures ] WorkerSource: rewind through %u ticks (fresh worker + replay) %.1f ms\n", hitTick + 20,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count() * 1e3);
     // Rewind 10 ticks before the turn, swap in the edited code, go on: no turn at the old tick.
     const uint32_t k = hitTick - 10;
     std::string report;
     ASSERT_TRUE(session.rewindTo(k, [&](debug::TickSource &source) {
         EXPECT_TRUE(static_cast<debug::WorkerSource &>(source).swapController(newBuild, &report)) << report;
     }));
-    EXPECT_EQ(sources, 2) << "a rewind starts a fresh worker";
+    EXPECT_EQ(sources, 3) << "each rewind starts a fresh worker";
     EXPECT_EQ(session.nextTick(), k + 1);
     session.breakpoints().setEnabled(turnStarts, false);
     session.run(hitTick + 5 - session.nextTick());

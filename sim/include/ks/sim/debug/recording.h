@@ -54,6 +54,12 @@ public:
     virtual ~TickSource() = default;
     /** Runs one control tick and returns its row. */
     virtual TraceRow tick() = 0;
+    /** Runs `n` ticks and appends their rows (replays use it; a worker source asks for all at once). */
+    virtual void tickMany(uint32_t n, std::vector<TraceRow> *rows)
+    {
+        for (uint32_t k = 0; k < n; ++k)
+            rows->push_back(tick());
+    }
     /** Presses or releases a button from the next tick on. */
     virtual void setButton(int button, bool down) = 0;
     /** The controller's variables after the last tick (e.g. from a StateProbe); none by default. */

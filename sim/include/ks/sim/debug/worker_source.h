@@ -13,7 +13,8 @@ namespace ks::sim::debug {
 /**
  * One InteractiveRun as a TickSource, so DebugSession (breakpoints, step, rewind, "continue
  * from here") drives the controller in a worker process. tick() asks for one tick and waits for
- * its row (one round trip, ~30-100 µs; a rewind through 750 ticks takes some 50 ms).
+ * its row (one round trip: 30-100 µs on an idle machine, up to ~1 ms under heavy load); a
+ * rewind's replay asks for all ticks between two inputs at once.
  * readVariables() gives the worker's values in RunSpec::variables order: set that list to
  * ExprOptions::variables' names so conditions and "why not" index them correctly.
  * Not for runs under gdb: tick() would wait while the worker sits at a breakpoint.
@@ -37,6 +38,8 @@ public:
      * ok() is then false.
      */
     TraceRow tick() override;
+    /** n ticks in one request (a rewind's replay: ~the worker's own speed, not n round trips). */
+    void tickMany(uint32_t n, std::vector<TraceRow> *rows) override;
     void setButton(int button, bool down) override;
     void readVariables(std::vector<double> *values) override;
 
