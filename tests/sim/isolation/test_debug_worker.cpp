@@ -80,6 +80,22 @@ ControllerBuild mustBuild(const fs::path &source)
     return b;
 }
 
+/** The template as the "old" build and an edited copy (`from` replaced by `to`) as the "new" one. */
+struct EditedBuilds {
+    ControllerBuild before, after;
+    EditedBuilds(const TempFolder &dir, const std::string &from, const std::string &to)
+        : before(mustBuild(dir.write("old/controller.c", readText(kTemplate)))),
+          after(mustBuild(dir.write("new/controller.c", templateWith(from, to))))
+    {
+    }
+    ~EditedBuilds()
+    {
+        discardBuild(before);
+        discardBuild(after);
+    }
+    bool ok() const { return before.ok && after.ok; }
+};
+
 /** An interactive spec on the empty world without scripted presses (buttons come from the test). */
 RunSpec interactiveSpec()
 {
@@ -275,10 +291,9 @@ SwapRun runWithSwap(const ControllerBuild &first, const ControllerBuild *swapIn,
 TEST(HotSwap, AnEditedGuardTakesOverFromTheNextTickWithTheStateCarried)
 {
     TempFolder dir;
-    ControllerBuild oldBuild = mustBuild(dir.write("old/controller.c", readText(kTemplate)));
-    ControllerBuild newBuild = mustBuild(dir.write("new/controller.c",
-                                                   templateWith("#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500")));
-    ASSERT_TRUE(oldBuild.ok && newBuild.ok);
+    EditedBuilds builds(dir, "#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500");
+    ASSERT_TRUE(builds.ok());
+    const ControllerBuild &oldBuild = builds.before, &newBuild = builds.after;
     const uint32_t k = 30;   // driving the first side (Play released at tick 13)
     const SwapRun original = runWithSwap(oldBuild, nullptr, 0);
     const SwapRun swapped = runWithSwap(oldBuild, &newBuild, k + 1);
@@ -311,8 +326,6 @@ TEST(HotSwap, AnEditedGuardTakesOverFromTheNextTickWithTheStateCarried)
     EXPECT_GE(swapped.rows[newTurn].netDistance - swapped.rows[14].netDistance, 490)
         << "the first side of the edited controller should be 500 mm long";
     std::printf("[ figures ] swap latency incl. 18 pending ticks %.2f ms\n", swapped.swap.latency_s * 1000.0);
-    discardBuild(oldBuild);
-    discardBuild(newBuild);
 }
 
 TEST(HotSwap, SwappingInTheIdenticalBuildReproducesTheOriginalTraceExactly)
@@ -406,10 +419,9 @@ TEST(IsolatedReplay, RewindReplayAndSwapContinuesWithTheEditedCodeFromThatTick)
 {
     // The GUI's "scrub back, edit the guard, continue from here".
     TempFolder dir;
-    ControllerBuild oldBuild = mustBuild(dir.write("old/controller.c", readText(kTemplate)));
-    ControllerBuild newBuild = mustBuild(dir.write("new/controller.c",
-                                                   templateWith("#define TURN_ANGLE_DEG 90", "#define TURN_ANGLE_DEG 180")));
-    ASSERT_TRUE(oldBuild.ok && newBuild.ok);
+    EditedBuilds builds(dir, "#define TURN_ANGLE_DEG 90", "#define TURN_ANGLE_DEG 180");
+    ASSERT_TRUE(builds.ok());
+    const ControllerBuild &oldBuild = builds.before, &newBuild = builds.after;
     debug::Recording rec;
     Diagnostics diagnostics;
     rec.world = *loadWorld(interactiveSpec().worldPath, diagnostics);
@@ -453,8 +465,6 @@ TEST(IsolatedReplay, RewindReplayAndSwapContinuesWithTheEditedCodeFromThatTick)
     EXPECT_TRUE(newEnd == 0 || newEnd > oldEnd + 5)
         << "the edited guard (180 deg) should turn for longer: old turn ended at tick " << oldEnd
         << ", new at " << newEnd;
-    discardBuild(oldBuild);
-    discardBuild(newBuild);
 }
 
 // ---- 4. --break stops the worker early ------------------------------------------------------
@@ -493,10 +503,9 @@ TEST(IsolatedBreak, ABreakAtTwoSecondsOfATenMinuteRunSimulatesOnlyAFewSeconds)
 TEST(WorkerSource, ADebugSessionStopsStepsRewindsAndSwapsWithTheControllerInAWorker)
 {
     TempFolder dir;
-    ControllerBuild oldBuild = mustBuild(dir.write("old/controller.c", readText(kTemplate)));
-    ControllerBuild newBuild = mustBuild(dir.write("new/controller.c",
-                                                   templateWith("#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500")));
-    ASSERT_TRUE(oldBuild.ok && newBuild.ok);
+    EditedBuilds builds(dir, "#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500");
+    ASSERT_TRUE(builds.ok());
+    const ControllerBuild &oldBuild = builds.before, &newBuild = builds.after;
     std::string why;
     debug::ExprOptions options;
     options.stateNames = {"INITIAL", "PAUSE_WAIT_BUTTON_RELEASE", "UNPAUSE_WAIT_BUTTON_PRESS",
@@ -552,8 +561,6 @@ TEST(WorkerSource, ADebugSessionStopsStepsRewindsAndSwapsWithTheControllerInAWor
     session.run(hitTick + 5 - session.nextTick());
     EXPECT_EQ(session.rows()[hitTick].state, kDrive) << "the edited guard keeps driving where the old code turned";
     EXPECT_NE(report.find("carried: state"), std::string::npos) << report;
-    discardBuild(oldBuild);
-    discardBuild(newBuild);
 }
 
 } // namespace
