@@ -10,6 +10,9 @@
 #include <thread>
 
 #include "ks/sim/debug/isolated_replay.h"
+#include "ks/sim/debug/session.h"
+#include "ks/sim/debug/state_probe.h"
+#include "ks/sim/debug/worker_source.h"
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/world.h"
 
@@ -76,6 +79,22 @@ ControllerBuild mustBuild(const fs::path &source)
     EXPECT_TRUE(b.ok) << source << " should compile:\n" << diags << b.compilerOutput;
     return b;
 }
+
+/** The template as the "old" build and an edited copy (`from` replaced by `to`) as the "new" one. */
+struct EditedBuilds {
+    ControllerBuild before, after;
+    EditedBuilds(const TempFolder &dir, const std::string &from, const std::string &to)
+        : before(mustBuild(dir.write("old/controller.c", readText(kTemplate)))),
+          after(mustBuild(dir.write("new/controller.c", templateWith(from, to))))
+    {
+    }
+    ~EditedBuilds()
+    {
+        discardBuild(before);
+        discardBuild(after);
+    }
+    bool ok() const { return before.ok && after.ok; }
+};
 
 /** An interactive spec on the empty world without scripted presses (buttons come from the test). */
 RunSpec interactiveSpec()
@@ -272,10 +291,9 @@ SwapRun runWithSwap(const ControllerBuild &first, const ControllerBuild *swapIn,
 TEST(HotSwap, AnEditedGuardTakesOverFromTheNextTickWithTheStateCarried)
 {
     TempFolder dir;
-    ControllerBuild oldBuild = mustBuild(dir.write("old/controller.c", readText(kTemplate)));
-    ControllerBuild newBuild = mustBuild(dir.write("new/controller.c",
-                                                   templateWith("#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500")));
-    ASSERT_TRUE(oldBuild.ok && newBuild.ok);
+    EditedBuilds builds(dir, "#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500");
+    ASSERT_TRUE(builds.ok());
+    const ControllerBuild &oldBuild = builds.before, &newBuild = builds.after;
     const uint32_t k = 30;   // driving the first side (Play released at tick 13)
     const SwapRun original = runWithSwap(oldBuild, nullptr, 0);
     const SwapRun swapped = runWithSwap(oldBuild, &newBuild, k + 1);
@@ -307,9 +325,7 @@ TEST(HotSwap, AnEditedGuardTakesOverFromTheNextTickWithTheStateCarried)
     ASSERT_GT(newTurn, firstTurn) << "the edited controller should turn later";
     EXPECT_GE(swapped.rows[newTurn].netDistance - swapped.rows[14].netDistance, 490)
         << "the first side of the edited controller should be 500 mm long";
-    std::printf("[ figures ] swap latency %.2f ms\n", swapped.swap.latency_s * 1000.0);
-    discardBuild(oldBuild);
-    discardBuild(newBuild);
+    std::printf("[ figures ] swap latency incl. 18 pending ticks %.2f ms\n", swapped.swap.latency_s * 1000.0);
 }
 
 TEST(HotSwap, SwappingInTheIdenticalBuildReproducesTheOriginalTraceExactly)
@@ -338,7 +354,7 @@ TEST(HotSwap, ABrokenOrChangedSwapIsReportedAndTheOldControllerKeepsRunning)
     InteractiveRun run(oldBuild, interactiveSpec());
     ASSERT_TRUE(run.start(nullptr));
     Rows got;
-    got.advance(run, 5);
+    got.runTo(run, 5);   // nothing pending: the swap's latency is the worker's own
     ControllerBuild missing = oldBuild;
     missing.modulePath = "/nonexistent/controller.so";
     std::string report;
@@ -346,6 +362,8 @@ TEST(HotSwap, ABrokenOrChangedSwapIsReportedAndTheOldControllerKeepsRunning)
     EXPECT_NE(report.find("cannot load the new controller"), std::string::npos) << report;
     SwapResult r;
     ASSERT_TRUE(run.swapController(newBuild, &report, &r)) << report;
+    std::printf("[ figures ] swap latency with no ticks pending %.2f ms\n", r.latency_s * 1000.0);
+    EXPECT_EQ(r.atTick, 5u);
     EXPECT_NE(report.find("angleAtManeuverStart: size changed (4 -> 8 bytes"), std::string::npos) << report;
     EXPECT_NE(report.find("turns: new variable"), std::string::npos) << report;
     got.runTo(run, 10);
@@ -401,10 +419,9 @@ TEST(IsolatedReplay, RewindReplayAndSwapContinuesWithTheEditedCodeFromThatTick)
 {
     // The GUI's "scrub back, edit the guard, continue from here".
     TempFolder dir;
-    ControllerBuild oldBuild = mustBuild(dir.write("old/controller.c", readText(kTemplate)));
-    ControllerBuild newBuild = mustBuild(dir.write("new/controller.c",
-                                                   templateWith("#define TURN_ANGLE_DEG 90", "#define TURN_ANGLE_DEG 180")));
-    ASSERT_TRUE(oldBuild.ok && newBuild.ok);
+    EditedBuilds builds(dir, "#define TURN_ANGLE_DEG 90", "#define TURN_ANGLE_DEG 180");
+    ASSERT_TRUE(builds.ok());
+    const ControllerBuild &oldBuild = builds.before, &newBuild = builds.after;
     debug::Recording rec;
     Diagnostics diagnostics;
     rec.world = *loadWorld(interactiveSpec().worldPath, diagnostics);
@@ -448,8 +465,6 @@ TEST(IsolatedReplay, RewindReplayAndSwapContinuesWithTheEditedCodeFromThatTick)
     EXPECT_TRUE(newEnd == 0 || newEnd > oldEnd + 5)
         << "the edited guard (180 deg) should turn for longer: old turn ended at tick " << oldEnd
         << ", new at " << newEnd;
-    discardBuild(oldBuild);
-    discardBuild(newBuild);
 }
 
 // ---- 4. --break stops the worker early ------------------------------------------------------
@@ -481,6 +496,71 @@ TEST(IsolatedBreak, ABreakAtTwoSecondsOfATenMinuteRunSimulatesOnlyAFewSeconds)
     EXPECT_EQ(missed.outcome.end, RunEnd::Completed) << missed.outcome.message;
     EXPECT_EQ(missed.stop.rowsSeen, 125u) << "a break that never holds sees the whole run";
     discardBuild(b);
+}
+
+// ---- DebugSession on a worker --------------------------------------------------------------
+
+TEST(WorkerSource, ADebugSessionStopsStepsRewindsAndSwapsWithTheControllerInAWorker)
+{
+    TempFolder dir;
+    EditedBuilds builds(dir, "#define SIDE_LENGTH_MM 250", "#define SIDE_LENGTH_MM 500");
+    ASSERT_TRUE(builds.ok());
+    const ControllerBuild &oldBuild = builds.before, &newBuild = builds.after;
+    std::string why;
+    debug::ExprOptions options;
+    options.stateNames = {"INITIAL", "PAUSE_WAIT_BUTTON_RELEASE", "UNPAUSE_WAIT_BUTTON_PRESS",
+                          "UNPAUSE_WAIT_BUTTON_RELEASE", "DRIVE", "TURN"};
+    options.variables = debug::declaredVariables(oldBuild.sourcePath, oldBuild.modulePath, &why);
+    ASSERT_FALSE(options.variables.empty()) << why;
+    RunSpec base = interactiveSpec();
+    for (const auto &v : options.variables)
+        base.variables.push_back(v.name);
+
+    debug::Recording rec;
+    Diagnostics diagnostics;
+    rec.world = *loadWorld(base.worldPath, diagnostics);
+    rec.config = base.config;
+    rec.addInput(10, 0, true);
+    rec.addInput(13, 0, false);
+    int sources = 0;
+    debug::DebugSession session(rec, [&](const debug::Recording &r) {
+        ++sources;
+        return std::make_unique<debug::WorkerSource>(oldBuild, debug::replaySpec(r, base));
+    }, options);
+    debug::ExprError error;
+    const int turnStarts = session.breakpoints().addCondition("state == TURN && angleAtManeuverStart == netAngle", &error);
+    ASSERT_GT(turnStarts, 0) << error.message;
+    const auto hits = session.run(500);
+    ASSERT_EQ(hits.size(), 1u) << "the session should stop where the first turn starts";
+    const uint32_t hitTick = session.rows().back().tick;
+    EXPECT_EQ(session.rows().back().state, kTurn);
+    EXPECT_EQ(session.rows()[hitTick - 1].state, kDrive);
+    ASSERT_EQ(session.variables().size(), options.variables.size()) << "variables come from the worker";
+
+    const auto t0 = std::chrono::steady_clock::now();
+    session.step();
+    EXPECT_EQ(session.nextTick(), hitTick + 2) << "step runs exactly one tick";
+    for (int n = 0; n < 19; ++n)
+        session.step();
+    std::printf("[ figures ] WorkerSource: %.1f us per step (one round trip each)\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e6 / 20);
+
+    const auto r0 = std::chrono::steady_clock::now();
+    session.rewindTo(hitTick + 20);
+    std::printf("[ figures ] WorkerSource: rewind through %u ticks (fresh worker + replay) %.1f ms\n", hitTick + 20,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count() * 1e3);
+    // Rewind 10 ticks before the turn, swap in the edited code, go on: no turn at the old tick.
+    const uint32_t k = hitTick - 10;
+    std::string report;
+    ASSERT_TRUE(session.rewindTo(k, [&](debug::TickSource &source) {
+        EXPECT_TRUE(static_cast<debug::WorkerSource &>(source).swapController(newBuild, &report)) << report;
+    }));
+    EXPECT_EQ(sources, 3) << "each rewind starts a fresh worker";
+    EXPECT_EQ(session.nextTick(), k + 1);
+    session.breakpoints().setEnabled(turnStarts, false);
+    session.run(hitTick + 5 - session.nextTick());
+    EXPECT_EQ(session.rows()[hitTick].state, kDrive) << "the edited guard keeps driving where the old code turned";
+    EXPECT_NE(report.find("carried: state"), std::string::npos) << report;
 }
 
 } // namespace
