@@ -38,6 +38,7 @@ const char *const kStepKeys[] = {"build", "connect", "login", "preflight", "uplo
 const char *const kStepTitles[] = {"Build", "Connect", "Log in", "Pre-flight", "Upload",
                                    "Stop previous", "Start", "Running"};
 constexpr int kStepCount = 8;
+constexpr int kTime = 1, kStatus = 2;   // columns of the step list
 
 QPushButton *button(const QString &text, const QString &tip, QWidget *parent)
 {
@@ -213,11 +214,16 @@ void DeployPanel::buildUi()
     m_toolchain->setToolTip(tr("A detected cross compiler, or type the path of another one"));
     m_sysroot = new QLineEdit(tcBox);
     m_sysroot->setPlaceholderText(tr("none (NI's toolchain: its cortexa9-vfpv3 sysroot)"));
+    m_myRioLib = new QLineEdit(tcBox);
+    m_myRioLib->setPlaceholderText(tr("none (stand-ins; accelerometer and LEDs read as zero)"));
+    m_myRioLib->setToolTip(tr("Folder of NI's \"C Support for myRIO\" (MyRio.h, MyRio.c, NiFpga.c): "
+                              "compiled in instead of the stand-ins, for the accelerometer and LEDs"));
     m_toolchainLabel = new QLabel(tcBox);
     m_toolchainLabel->setWordWrap(true);
     m_toolchainLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     tcForm->addRow(tr("Compiler"), m_toolchain);
     tcForm->addRow(tr("Sysroot"), m_sysroot);
+    tcForm->addRow(tr("myRIO C library"), m_myRioLib);
     tcForm->addRow(m_toolchainLabel);
     settingsLayout->addWidget(tcBox);
 
@@ -251,14 +257,18 @@ void DeployPanel::buildUi()
     auto *middle = new QSplitter(Qt::Vertical, split);
     m_steps = new QTreeWidget(middle);
     m_steps->setColumnCount(3);
-    m_steps->setHeaderLabels({tr("Step"), tr("Status"), tr("Time")});
+    m_steps->setHeaderLabels({tr("Step"), tr("Time"), tr("Status")});
     m_steps->setRootIsDecorated(false);
     m_steps->setUniformRowHeights(true);
-    m_steps->header()->setSectionResizeMode(1, QHeaderView::Stretch);
+    m_steps->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    m_steps->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    m_steps->header()->setStretchLastSection(true);
     for (int i = 0; i < kStepCount; ++i)
         new QTreeWidgetItem(m_steps, {tr(kStepTitles[i]), QString(), QString()});
-    m_steps->setMinimumHeight(120);
+    m_steps->setMinimumHeight(150);
     m_log = new ConsolePanel(middle);
+    m_log->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_log->setMinimumHeight(100);
     m_log->setPlaceholderText(tr("The program's output on the target (or on the virtual Kobuki) "
                                  "appears here."));
     middle->addWidget(m_steps);
@@ -271,9 +281,10 @@ void DeployPanel::buildUi()
     m_view->setWorld(&m_world);
     m_view->setMinimumWidth(220);
     m_view->setToolTip(tr("The virtual Kobuki: click B0 (or Play) to start the controller"));
+    m_view->hide();   // shown from the first run on the virtual Kobuki
     split->addWidget(m_view);
     split->setStretchFactor(1, 1);
-    split->setSizes({340, 520, 300});
+    split->setSizes({330, 620, 280});
 
     connect(m_deployButton, &QPushButton::clicked, this, &DeployPanel::deployRequested);
     connect(m_stopButton, &QPushButton::clicked, this, &DeployPanel::stopProgram);
@@ -290,7 +301,7 @@ void DeployPanel::buildUi()
         if (!m_applying)
             emit settingsChanged();
     };
-    for (QLineEdit *e : {m_host, m_user, m_identity, m_knownHosts, m_remoteDir, m_runPrefix, m_sysroot})
+    for (QLineEdit *e : {m_host, m_user, m_identity, m_knownHosts, m_remoteDir, m_runPrefix, m_sysroot, m_myRioLib})
         connect(e, &QLineEdit::editingFinished, this, changed);
     connect(m_port, &QSpinBox::valueChanged, this, changed);
     connect(m_timeout, &QSpinBox::valueChanged, this, changed);
@@ -372,6 +383,7 @@ QJsonObject DeployPanel::settings() const
     o[QStringLiteral("usePassword")] = m_usePassword->isChecked();
     o[QStringLiteral("compiler")] = m_toolchain->currentText().trimmed();
     o[QStringLiteral("sysroot")] = m_sysroot->text().trimmed();
+    o[QStringLiteral("myRioLibrary")] = m_myRioLib->text().trimmed();
     o[QStringLiteral("virtualBuild")] = m_virtualBuild->currentData().toString();
     return o;
 }
@@ -396,6 +408,7 @@ void DeployPanel::applySettings(const QJsonObject &s)
     else if (m_toolchain->count() > 0)
         m_toolchain->setCurrentIndex(0);
     m_sysroot->setText(s.value(QStringLiteral("sysroot")).toString());
+    m_myRioLib->setText(s.value(QStringLiteral("myRioLibrary")).toString());
     const int vb = m_virtualBuild->findData(s.value(QStringLiteral("virtualBuild")).toString(QStringLiteral("host")));
     m_virtualBuild->setCurrentIndex(vb >= 0 ? vb : 0);
     m_applying = false;
@@ -454,9 +467,8 @@ void DeployPanel::resetSteps(bool withBuild)
         QTreeWidgetItem *it = m_steps->topLevelItem(i);
         if (i == 0 && !withBuild)
             continue;
-        it->setText(1, QString());
-        it->setText(2, QString());
-        it->setForeground(1, QColor(90, 90, 90));
+        it->setText(kTime, QString());
+        it->setText(kStatus, QString());
     }
     m_currentStep = -1;
 }
@@ -468,22 +480,22 @@ void DeployPanel::markStep(int index, const QString &status, bool done)
     // Close the previous step with its duration.
     if (m_currentStep >= 0 && m_currentStep != index) {
         QTreeWidgetItem *prev = m_steps->topLevelItem(m_currentStep);
-        if (prev->text(2).isEmpty())
-            prev->setText(2, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
-        if (!prev->text(1).startsWith(tr("failed")))
-            prev->setForeground(1, QColor(20, 130, 40));
+        if (prev->text(kTime).isEmpty())
+            prev->setText(kTime, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
+        if (!prev->text(kStatus).startsWith(tr("failed")))
+            prev->setForeground(kStatus, QColor(20, 130, 40));
         m_stepClock.restart();
     }
     if (m_currentStep != index && !m_stepClock.isValid())
         m_stepClock.start();
     m_currentStep = index;
     QTreeWidgetItem *it = m_steps->topLevelItem(index);
-    it->setText(1, status);
+    it->setText(kStatus, status);
     if (done) {
-        it->setText(2, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
-        it->setForeground(1, QColor(20, 130, 40));
+        it->setText(kTime, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
+        it->setForeground(kStatus, QColor(20, 130, 40));
     } else {
-        it->setForeground(1, QColor(16, 96, 192));
+        it->setForeground(kStatus, status.startsWith(tr("failed")) ? QColor(192, 32, 32) : QColor(16, 96, 192));
     }
 }
 
@@ -492,7 +504,8 @@ QString DeployPanel::stepStatus(const QString &step) const
     for (int i = 0; i < kStepCount; ++i) {
         if (step == QLatin1String(kStepKeys[i])) {
             const QTreeWidgetItem *it = m_steps->topLevelItem(i);
-            return it->text(2).isEmpty() ? it->text(1) : it->text(1) + QStringLiteral(" (") + it->text(2) + ')';
+            return it->text(kTime).isEmpty() ? it->text(kStatus)
+                                             : it->text(kStatus) + QStringLiteral(" (") + it->text(kTime) + ')';
         }
     }
     return {};

@@ -170,6 +170,7 @@ private:
     QCheckBox *m_usePassword = nullptr;
     QComboBox *m_toolchain = nullptr;
     QLineEdit *m_sysroot = nullptr;
+    QLineEdit *m_myRioLib = nullptr;
     QLabel *m_toolchainLabel = nullptr;
     QComboBox *m_virtualBuild = nullptr;
     // buttons

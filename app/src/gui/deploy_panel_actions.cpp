@@ -16,6 +16,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QThread>
+#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <chrono>
@@ -168,6 +169,8 @@ void DeployPanel::startBuild(const QString &controllerPath, const ks::deploy::To
     ks::deploy::RobotBuildRequest req;
     req.controller = controllerPath.toStdString();
     req.toolchain = tc;
+    if (tc.kind != ks::deploy::ToolchainKind::Host)   // NI's library needs the myRIO itself
+        req.myRioLibraryDir = m_myRioLib->text().trimmed().toStdString();
     // The nav runtime is compiled once per toolchain and reused: a deploy compiles the student's files.
     req.objectCacheDir =
         (QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/robot-objects").toStdString();
@@ -476,6 +479,12 @@ void DeployPanel::runOnVirtualKobuki(const QString &controllerPath)
     resetSteps(true);
     m_view->clearTrail();
     m_view->showStartPose();
+    m_view->show();
+    // After the view got its size (its first fit to the world): zoom in and follow the robot.
+    QTimer::singleShot(0, m_view, [view = m_view] {
+        view->setScale(160.0);
+        view->setFollow(true);
+    });
     startBuild(controllerPath, tc, [this, prefix](const QString &binary) {
         m_busy = false;
         QString error;

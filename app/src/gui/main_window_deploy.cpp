@@ -34,9 +34,11 @@ void MainWindow::createDeploy()
     if (m_viewMenu)
         m_viewMenu->addAction(dock->toggleViewAction());
 
-    auto showDock = [dock] {
+    auto showDock = [this, dock] {
         dock->show();
         dock->raise();
+        if (dock->height() < 360)   // the steps, the log and the virtual Kobuki need room
+            resizeDocks({dock}, {380}, Qt::Vertical);
     };
     QAction *deploy = new QAction(tr("&Deploy to robot"), this);
     deploy->setObjectName(QStringLiteral("deployAction"));

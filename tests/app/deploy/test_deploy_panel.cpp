@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QPushButton>
@@ -78,6 +79,24 @@ struct PanelFixture {
     QString remote;
 };
 
+/** With KS_DEPLOY_SCREENSHOTS=DIR set, saves the window with the Deploy dock in front (docs). */
+void maybeScreenshot(MainWindow &window, const QString &name)
+{
+    const QString dir = qEnvironmentVariable("KS_DEPLOY_SCREENSHOTS");
+    if (dir.isEmpty())
+        return;
+    if (auto *dock = window.findChild<QDockWidget *>("deployDock")) {
+        dock->show();
+        dock->raise();
+        window.resizeDocks({dock}, {380}, Qt::Vertical);
+    }
+    if (auto *plots = window.findChild<QDockWidget *>("plotsDock"))
+        plots->hide();   // the whole width for the Deploy dock
+    QTest::qWait(300);
+    window.grab().save(dir + "/" + name);
+    window.deployPanel()->grab().save(dir + "/" + QString(name).replace(".png", "_panel.png"));
+}
+
 ks::sim::VirtualKobukiConfig vkConfig(const std::string &link)
 {
     ks::sim::VirtualKobukiConfig cfg;
@@ -127,6 +146,8 @@ TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
     ASSERT_TRUE(waitFor([&] { return ks::test::distance(vk.vk.latestRow().pose, start) > 0.05; }, 10000))
         << "after Play the deployed controller must drive the virtual Kobuki" << f.context();
 
+    QTest::qWait(1000);
+    maybeScreenshot(*f.window, "deploy_running.png");
     // A second click while it runs: the runtime objects are cached, the old instance is stopped.
     QTest::mouseClick(deploy, Qt::LeftButton);
     ASSERT_TRUE(waitFor([&] { return f.panel->clickToRunning_s() > 0 && !f.panel->busy(); }, 60000))
@@ -290,6 +311,7 @@ TEST(DeployPanel, GenerateKeyPairMakesAnEd25519KeyAndSelectsIt)
 TEST(DeployPanel, VirtualKobukiButtonDrivesTheSimulatedRobotAfterPlayAndStopLeavesZeroSpeed)
 {
     PanelFixture f;
+    ASSERT_TRUE(f.window->selectWorld("empty"));
     f.window->runOnVirtualKobuki();
     VirtualKobukiRun *run = f.panel->virtualRun();
     ASSERT_TRUE(waitFor([&] { return run->connected(); }, 60000))
@@ -303,6 +325,9 @@ TEST(DeployPanel, VirtualKobukiButtonDrivesTheSimulatedRobotAfterPlayAndStopLeav
     EXPECT_GT(ks::test::distance(f.panel->virtualView()->row().pose, start), 0.02)
         << "the panel's view must show the robot where the virtual Kobuki is";
     EXPECT_TRUE(f.panel->logText().contains("kobuki-robot")) << "the program's output must stream" << f.context();
+    if (!qEnvironmentVariableIsEmpty("KS_DEPLOY_SCREENSHOTS"))
+        QTest::qWait(4000);   // a side and a turn of the square for the picture
+    maybeScreenshot(*f.window, "deploy_virtual_kobuki.png");
 
     f.panel->stopVirtualKobuki();
     ASSERT_TRUE(waitFor([&] { return !run->isActive(); }, 10000)) << "Stop must end the run" << f.context();
