@@ -14,6 +14,8 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPushButton>
 #include <QTest>
 
@@ -146,8 +148,6 @@ TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
     ASSERT_TRUE(waitFor([&] { return ks::test::distance(vk.vk.latestRow().pose, start) > 0.05; }, 10000))
         << "after Play the deployed controller must drive the virtual Kobuki" << f.context();
 
-    QTest::qWait(1000);
-    maybeScreenshot(*f.window, "deploy_running.png");
     // A second click while it runs: the runtime objects are cached, the old instance is stopped.
     QTest::mouseClick(deploy, Qt::LeftButton);
     ASSERT_TRUE(waitFor([&] { return f.panel->clickToRunning_s() > 0 && !f.panel->busy(); }, 60000))
@@ -159,6 +159,8 @@ TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
     const int pid2 = readText(f.remote + "/kobuki-robot.pid").trimmed().toInt();
     EXPECT_NE(pid2, pid) << "the new deploy must start a new process";
     EXPECT_FALSE(alive(pid)) << "deploying again must stop the previous instance (PID " << pid << ")";
+    QTest::qWait(1000);
+    maybeScreenshot(*f.window, "deploy_running.png");
 
     f.panel->stopProgram();
     ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000))
@@ -291,6 +293,43 @@ TEST(DeployPanel, ErrorsNameTheProblemUnreachableHostAndMissingRemoteFolder)
     ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && f.panel->lastErrorKind() != 0; }, 60000)) << f.context();
     EXPECT_EQ(f.panel->lastErrorKind(), int(ErrorKind::MissingRemoteDir)) << f.context();
     EXPECT_TRUE(f.panel->lastError().contains("no/such/folder")) << "the message must name the folder" << f.context();
+}
+
+TEST(DeployPanel, AKeyTheTargetDoesNotKnowIsARefusedLogin)
+{
+    PanelFixture f;
+    const QString key = f.dir.filePath("unknown_key");
+    int rc = 0;
+    ks::test::runProgram("ssh-keygen", {"-q", "-t", "ed25519", "-N", "", "-f", key}, &rc);
+    ASSERT_EQ(rc, 0);
+    f.panel->setField("identity", key);
+    f.panel->setField("usePassword", false);
+    f.panel->listSerialDevices();
+    ASSERT_TRUE(f.waitIdle(20000)) << f.context();
+    EXPECT_EQ(f.panel->lastErrorKind(), int(ErrorKind::AuthFailed)) << f.context();
+    EXPECT_TRUE(f.panel->lastError().contains("refused the login")) << f.context();
+    EXPECT_TRUE(f.panel->lastError().contains("install your public key")) << "the hint says how to fix it";
+}
+
+TEST(DeployPanel, TargetSettingsAreSavedInTheWorkspaceWithoutAPasswordAndComeBack)
+{
+    PanelFixture f;
+    f.panel->setField("host", "10.0.0.9");
+    f.panel->setField("serial", "/dev/ttyS2");
+    const QString json = readText(f.dir.filePath("ws/kobuki-studio.json"));
+    EXPECT_TRUE(json.contains("10.0.0.9")) << "the target is saved in the workspace: " << json.toStdString();
+    const QJsonObject saved = QJsonDocument::fromJson(json.toUtf8()).object().value("deploy").toObject();
+    EXPECT_EQ(saved.value("host").toString(), "10.0.0.9");
+    for (const QString &k : saved.keys())
+        EXPECT_NE(k.toLower(), "password") << "no password is ever saved: " << json.toStdString();
+
+    auto other = ks::app::test::makeTestWindow();
+    EXPECT_EQ(other->deployPanel()->settings().value("host").toString(), "172.22.11.2")
+        << "a new window starts with the myRIO's USB address";
+    ASSERT_TRUE(other->openController(f.dir.filePath("ws/kobukiNavigationStatechart.c")));
+    EXPECT_EQ(other->deployPanel()->settings().value("host").toString(), "10.0.0.9")
+        << "opening the workspace brings its deploy target back";
+    EXPECT_EQ(other->deployPanel()->settings().value("serial").toString(), "/dev/ttyS2");
 }
 
 TEST(DeployPanel, GenerateKeyPairMakesAnEd25519KeyAndSelectsIt)
