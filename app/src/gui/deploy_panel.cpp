@@ -130,6 +130,7 @@ void DeployPanel::buildUi()
     m_stopButton = button(tr("Stop"), tr("SIGTERM: the runtime commands zero speed, then exits"), this);
     m_estopButton = button(tr("E-stop"), tr("SIGKILL at once, then a zero-speed command on the serial "
                                             "port, even if the controller hangs"), this);
+    m_estopButton->setObjectName(QStringLiteral("estopButton"));
     m_estopButton->setStyleSheet(QStringLiteral("QPushButton{color:white;background:#c02020;"
                                                 "font-weight:bold;padding:3px 12px;}"
                                                 "QPushButton:disabled{background:#d8a0a0;}"));

@@ -263,6 +263,11 @@ void DeployPanel::onProgress(int step, double fraction, const QString &message)
 {
     const int row = stepRow(step);
     const bool done = step == int(ks::deploy::DeployStep::Running);
+    if (m_currentStep == 0 && row > stepRow(int(ks::deploy::DeployStep::Authenticate))) {
+        // Connect and log in were skipped: the session of the last action is still open.
+        for (int r = 1; r < row; ++r)
+            markStep(r, tr("session still open"), true);
+    }
     markStep(row, message, done);
     if (done) {
         m_clickToRunning_s = double(m_click.nsecsElapsed()) * 1e-9;

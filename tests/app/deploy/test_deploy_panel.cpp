@@ -112,7 +112,7 @@ ks::sim::VirtualKobukiConfig vkConfig(const std::string &link)
 
 } // namespace
 
-TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
+TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopAndEstopLeaveZeroSpeed)
 {
     PanelFixture f;
     const auto arm = ks::deploy::defaultToolchain();
@@ -162,18 +162,42 @@ TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
     QTest::qWait(1000);
     maybeScreenshot(*f.window, "deploy_running.png");
 
+    auto driveAfterPlay = [&](const char *when) {
+        QTest::qWait(300);
+        const ks::sim::Pose from = vk.vk.latestRow().pose;
+        vk.vk.press(0);
+        EXPECT_TRUE(waitFor([&] { return ks::test::distance(vk.vk.latestRow().pose, from) > 0.03; }, 10000))
+            << "after Play the program must drive the virtual Kobuki (" << when << ")" << f.context();
+    };
+    driveAfterPlay("after the second deploy");
+
     f.panel->stopProgram();
     ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000))
         << "Stop must finish" << f.context();
-    EXPECT_FALSE(alive(pid2)) << "after Stop the program (PID " << pid2 << ") must be gone";
     EXPECT_EQ(f.panel->lastError(), "") << "Stop must succeed" << f.context();
-    EXPECT_FALSE(alive(pid)) << "after Stop the program (PID " << pid << ") must be gone";
+    EXPECT_FALSE(alive(pid2)) << "after Stop the program (PID " << pid2 << ") must be gone";
     EXPECT_TRUE(f.panel->logText().contains("stopped")) << f.context();
+    QTest::qWait(200);
+    EXPECT_EQ(vk.vk.latestCommand().speed_mm_s, 0) << "after Stop the last command must be zero speed";
+
+    // Once more, then the E-stop: SIGKILL, and the zero-speed command comes from --stop-only.
+    QTest::mouseClick(deploy, Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return f.panel->clickToRunning_s() > 0 && !f.panel->busy(); }, 60000)) << f.context();
+    const int pid3 = readText(f.remote + "/kobuki-robot.pid").trimmed().toInt();
+    driveAfterPlay("before the e-stop");
+    ASSERT_NE(vk.vk.latestCommand().speed_mm_s, 0) << "the robot must be driving before the e-stop";
+    auto *estop = f.panel->findChild<QPushButton *>("estopButton");
+    ASSERT_NE(estop, nullptr);
+    QTest::mouseClick(estop, Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000))
+        << "the e-stop must finish" << f.context();
+    EXPECT_EQ(f.panel->lastError(), "") << "the e-stop must succeed" << f.context();
+    EXPECT_FALSE(alive(pid3)) << "after the e-stop the program (PID " << pid3 << ") must be gone";
     QTest::qWait(200);
     ASSERT_TRUE(vk.finish()) << vk.error();
     ASSERT_FALSE(vk.vk.commands().empty());
     EXPECT_EQ(vk.vk.commands().back().speed_mm_s, 0)
-        << "the last command the virtual Kobuki saw after Stop must be zero speed";
+        << "the last command the virtual Kobuki saw after the e-stop must be zero speed";
 }
 
 TEST(DeployPanel, CompileErrorsOfTheRobotBuildGoToTheDiagnosticsPanel)
