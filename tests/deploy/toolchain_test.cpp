@@ -217,3 +217,38 @@ TEST(RobotBuild, NiMyRioLibraryReplacesTheStubsAndTheStubHooks)
     EXPECT_NE(r.status.message.find("MyRio.h"), std::string::npos)
         << "a wrong NI folder names the missing file: " << r.status.message;
 }
+
+TEST(RobotBuild, ObjectCacheCompilesTheRuntimeOnceAndAHostBuildRunsHere)
+{
+    const Toolchain host = hostToolchain();
+    ASSERT_TRUE(host.valid()) << "a host C compiler (gcc) must be installed";
+    EXPECT_EQ(host.kind, ToolchainKind::Host);
+    QTemporaryDir dir;
+    RobotBuildRequest req;
+    req.controller = KS_TEST_SOURCE_DIR "/resources/controllers/template.c";
+    req.toolchain = host;
+    req.includeSiblings = false;
+    req.objectCacheDir = (dir.path() + "/cache").toStdString();
+    req.output = (dir.path() + "/first").toStdString();
+    const RobotBuildResult first = buildRobot(req);
+    ASSERT_TRUE(first.status.ok()) << first.status.describe() << '\n' << first.compilerOutput;
+    EXPECT_EQ(first.cachedObjects, 0) << "an empty cache reuses nothing";
+    const size_t runtimeSources = first.sources.size() - 1;
+    EXPECT_EQ(size_t(QDir(dir.path() + "/cache").entryList({"*.o"}, QDir::Files).size()), runtimeSources)
+        << "every runtime source must leave one object in the cache (and no temporary file)";
+
+    req.output = (dir.path() + "/second").toStdString();
+    const RobotBuildResult second = buildRobot(req);
+    ASSERT_TRUE(second.status.ok()) << second.status.describe();
+    EXPECT_EQ(size_t(second.cachedObjects), runtimeSources) << "a second build must reuse every runtime object";
+    int rc = 0;
+    const std::string help = ks::test::runProgram(QString::fromStdString(req.output), {"--help"}, &rc);
+    EXPECT_EQ(rc, 0) << "the host build must run on this machine: " << help;
+    EXPECT_NE(help.find("--serial"), std::string::npos) << help;
+
+    req.toolchain.extraFlags = {"-DKS_TEST_OTHER_FLAGS=1"};
+    req.output = (dir.path() + "/third").toStdString();
+    const RobotBuildResult third = buildRobot(req);
+    ASSERT_TRUE(third.status.ok()) << third.status.describe();
+    EXPECT_EQ(third.cachedObjects, 0) << "other flags must not reuse objects compiled with different ones";
+}
