@@ -189,9 +189,17 @@ Status Deployer::deploy(const std::string &localBinary)
     if (!bin.isFile())
         return Status::error(ErrorKind::LocalFile, "program '" + localBinary + "' does not exist",
                              "build it first (kobuki-studio build-robot)");
+    uint64_t bytes = uint64_t(bin.size());
+    for (const std::string &extra : m_options.extraFiles) {
+        const QFileInfo fi(QString::fromStdString(extra));
+        if (!fi.isFile())
+            return Status::error(ErrorKind::LocalFile, "file '" + extra + "' to upload does not exist",
+                                 "check the path (for example the FPGA bitfile setting)");
+        bytes += uint64_t(fi.size());
+    }
     if (Status st = open(); !st)
         return st;
-    if (Status st = preflight(uint64_t(bin.size())); !st)
+    if (Status st = preflight(bytes); !st)
         return st;
 
     QElapsedTimer t;
@@ -203,6 +211,13 @@ Status Deployer::deploy(const std::string &localBinary)
                                              "uploading " + std::to_string(done / 1024) + "/" +
                                                  kib + " KiB");
                                   });
+    for (const std::string &extra : m_options.extraFiles) {
+        if (!up)
+            break;
+        const std::string name = QFileInfo(QString::fromStdString(extra)).fileName().toStdString();
+        report(DeployStep::Upload, 1.0, "uploading " + name);
+        up = m_session->upload(extra, remotePath(name), 0644);
+    }
     m_timings.upload_s = seconds(t);
     if (!up)
         return up;

@@ -193,3 +193,26 @@ TEST_F(DeployerTest, InstalledPublicKeyLetsTheNewKeyLogIn)
     Status st = student.open();
     EXPECT_TRUE(st.ok()) << "the installed key must log in: " << st.describe();
 }
+
+TEST_F(DeployerTest, ExtraFilesSuchAsTheFpgaBitfileAreUploadedBesideTheProgram)
+{
+    const std::string bitfile = sshd.dir() + "/NiFpga_Test.lvbitx";
+    {
+        QFile f(QString::fromStdString(bitfile));
+        f.open(QIODevice::WriteOnly);
+        f.write("<Bitfile>test</Bitfile>\n");
+    }
+    DeployOptions o = options();
+    o.extraFiles = {bitfile};
+    Deployer d(o);
+    ASSERT_TRUE(d.deploy(program).ok());
+    EXPECT_EQ(readAll(remoteFile("NiFpga_Test.lvbitx")), "<Bitfile>test</Bitfile>\n")
+        << "the bitfile must arrive in the program's folder, where NI's library opens it";
+    EXPECT_TRUE(d.stop().ok());
+
+    o.extraFiles = {sshd.dir() + "/missing.lvbitx"};
+    Deployer missing(o);
+    Status st = missing.deploy(program);
+    EXPECT_EQ(st.kind, ErrorKind::LocalFile) << st.describe();
+    EXPECT_NE(st.message.find("missing.lvbitx"), std::string::npos) << "the message names the file: " << st.message;
+}

@@ -219,12 +219,17 @@ void DeployPanel::buildUi()
     m_myRioLib->setPlaceholderText(tr("none (stand-ins; accelerometer and LEDs read as zero)"));
     m_myRioLib->setToolTip(tr("Folder of NI's \"C Support for myRIO\" (MyRio.h, MyRio.c, NiFpga.c): "
                               "compiled in instead of the stand-ins, for the accelerometer and LEDs"));
+    m_bitfile = new QLineEdit(tcBox);
+    m_bitfile->setPlaceholderText(tr("none (NI's default personality)"));
+    m_bitfile->setToolTip(tr("An FPGA bitfile (.lvbitx) to upload beside the program at each deploy, "
+                             "where NI's myRIO library opens it"));
     m_toolchainLabel = new QLabel(tcBox);
     m_toolchainLabel->setWordWrap(true);
     m_toolchainLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     tcForm->addRow(tr("Compiler"), m_toolchain);
     tcForm->addRow(tr("Sysroot"), m_sysroot);
     tcForm->addRow(tr("myRIO C library"), m_myRioLib);
+    tcForm->addRow(tr("FPGA bitfile"), m_bitfile);
     tcForm->addRow(m_toolchainLabel);
     settingsLayout->addWidget(tcBox);
 
@@ -302,7 +307,8 @@ void DeployPanel::buildUi()
         if (!m_applying)
             emit settingsChanged();
     };
-    for (QLineEdit *e : {m_host, m_user, m_identity, m_knownHosts, m_remoteDir, m_runPrefix, m_sysroot, m_myRioLib})
+    for (QLineEdit *e : {m_host, m_user, m_identity, m_knownHosts, m_remoteDir, m_runPrefix, m_sysroot, m_myRioLib,
+                         m_bitfile})
         connect(e, &QLineEdit::editingFinished, this, changed);
     connect(m_port, &QSpinBox::valueChanged, this, changed);
     connect(m_timeout, &QSpinBox::valueChanged, this, changed);
@@ -385,6 +391,7 @@ QJsonObject DeployPanel::settings() const
     o[QStringLiteral("compiler")] = m_toolchain->currentText().trimmed();
     o[QStringLiteral("sysroot")] = m_sysroot->text().trimmed();
     o[QStringLiteral("myRioLibrary")] = m_myRioLib->text().trimmed();
+    o[QStringLiteral("bitfile")] = m_bitfile->text().trimmed();
     o[QStringLiteral("virtualBuild")] = m_virtualBuild->currentData().toString();
     return o;
 }
@@ -410,6 +417,7 @@ void DeployPanel::applySettings(const QJsonObject &s)
         m_toolchain->setCurrentIndex(0);
     m_sysroot->setText(s.value(QStringLiteral("sysroot")).toString());
     m_myRioLib->setText(s.value(QStringLiteral("myRioLibrary")).toString());
+    m_bitfile->setText(s.value(QStringLiteral("bitfile")).toString());
     const int vb = m_virtualBuild->findData(s.value(QStringLiteral("virtualBuild")).toString(QStringLiteral("host")));
     m_virtualBuild->setCurrentIndex(vb >= 0 ? vb : 0);
     m_applying = false;
@@ -443,6 +451,8 @@ ks::deploy::DeployOptions DeployPanel::options() const
     }
     o.runPrefix = m_runPrefix->text().trimmed().toStdString();
     o.serialDevice = m_serial->currentText().trimmed().toStdString();
+    if (!m_bitfile->text().trimmed().isEmpty())
+        o.extraFiles.push_back(m_bitfile->text().trimmed().toStdString());
     return o;
 }
 

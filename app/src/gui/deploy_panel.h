@@ -171,6 +171,7 @@ private:
     QComboBox *m_toolchain = nullptr;
     QLineEdit *m_sysroot = nullptr;
     QLineEdit *m_myRioLib = nullptr;
+    QLineEdit *m_bitfile = nullptr;
     QLabel *m_toolchainLabel = nullptr;
     QComboBox *m_virtualBuild = nullptr;
     // buttons

@@ -27,6 +27,9 @@ struct DeployOptions {
     std::string runPrefix;
     std::string serialDevice;                  ///< passed as --serial PATH; empty = program default
     std::vector<std::string> programArgs;      ///< further arguments of the program
+    /** Local files uploaded beside the program (same file name, mode 0644) before it starts,
+     *  e.g. the FPGA bitfile (.lvbitx) NI's myRIO library opens from the working folder. */
+    std::vector<std::string> extraFiles;
     HostKeyPolicy hostKeyPolicy = HostKeyPolicy::Refuse;
     uint64_t reserve_KiB = 256;                ///< free space to leave on the target after upload
     int stopTimeout_ms = 3000;                 ///< SIGTERM -> exit wait before Stop reports failure
