@@ -79,7 +79,7 @@ int closedLoopbackPort()
     return ntohs(a.sin_port);
 }
 
-LoopbackSshd::LoopbackSshd(bool skipBashrc)
+LoopbackSshd::LoopbackSshd(bool skipBashrc, bool allowPassword)
 {
     const QString d = m_dir.path();
     int rc = 0;
@@ -102,12 +102,14 @@ LoopbackSshd::LoopbackSshd(bool skipBashrc)
         QFile cfg(d + "/sshd_config");
         cfg.open(QIODevice::WriteOnly | QIODevice::Truncate);
         cfg.write(QString("ListenAddress 127.0.0.1\nPort %1\nHostKey %2/hostkey\nPidFile %2/sshd.pid\n"
-                          "AuthorizedKeysFile %2/authorized_keys\nPermitRootLogin prohibit-password\n"
-                          "PasswordAuthentication no\nKbdInteractiveAuthentication no\nUsePAM no\n"
+                          "AuthorizedKeysFile %2/authorized_keys\nPermitRootLogin %4\n"
+                          "PasswordAuthentication %5\nKbdInteractiveAuthentication no\nUsePAM no\n"
                           "StrictModes no\nMaxStartups 50\nSubsystem sftp internal-sftp\n%3")
                       .arg(port)
                       .arg(d)
                       .arg(skipBashrc ? "SetEnv SHLVL=1\n" : "")
+                      .arg(allowPassword ? "yes" : "prohibit-password")
+                      .arg(allowPassword ? "yes" : "no")
                       .toUtf8());
         cfg.close();
         m_sshd.setProcessChannelMode(QProcess::MergedChannels);

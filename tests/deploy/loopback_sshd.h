@@ -15,8 +15,10 @@ public:
      * skipBashrc: start remote commands without sourcing the account's ~/.bashrc (bash skips it
      * for ssh commands when SHLVL is already 1). This machine's root .bashrc takes ~3 s (pyenv);
      * a myRIO's admin account has no such file, so tests and the benchmark measure our own cost.
+     * allowPassword: offer password logins too (root has no usable password here, so every
+     * password is refused: tests of the password prompt and of a refused password).
      */
-    explicit LoopbackSshd(bool skipBashrc = true);
+    explicit LoopbackSshd(bool skipBashrc = true, bool allowPassword = false);
     ~LoopbackSshd();
 
     /** Empty when running, else why it could not start. */

@@ -18,6 +18,7 @@
 #include <QJsonObject>
 #include <QPushButton>
 #include <QTest>
+#include <QThread>
 
 #include <cmath>
 #include <cstdio>
@@ -333,6 +334,41 @@ TEST(DeployPanel, AKeyTheTargetDoesNotKnowIsARefusedLogin)
     EXPECT_EQ(f.panel->lastErrorKind(), int(ErrorKind::AuthFailed)) << f.context();
     EXPECT_TRUE(f.panel->lastError().contains("refused the login")) << f.context();
     EXPECT_TRUE(f.panel->lastError().contains("install your public key")) << "the hint says how to fix it";
+}
+
+TEST(DeployPanel, APasswordIsAskedOnTheGuiThreadAndARefusedOneIsNotKept)
+{
+    PanelFixture f;
+    ks::test::LoopbackSshd passwordSshd(true, true);
+    ASSERT_EQ(passwordSshd.error(), "");
+    const QString key = f.dir.filePath("not_installed");
+    int rc = 0;
+    ks::test::runProgram("ssh-keygen", {"-q", "-t", "ed25519", "-N", "", "-f", key}, &rc);
+    ASSERT_EQ(rc, 0);
+    f.panel->setField("port", passwordSshd.port());
+    f.panel->setField("knownHosts", QString::fromStdString(passwordSshd.writeKnownHosts()));
+    f.panel->setField("identity", key);   // not on the target: the login falls back to a password
+    f.panel->setField("usePassword", true);
+    QStringList prompts;
+    bool onGuiThread = false;
+    f.panel->setPasswordAsker([&](const QString &prompt) -> std::optional<QString> {
+        prompts << prompt;
+        onGuiThread = QThread::currentThread() == f.panel->thread();
+        return QString("not-the-password");
+    });
+    f.panel->listSerialDevices();
+    ASSERT_TRUE(f.waitIdle(30000)) << f.context();
+    ASSERT_EQ(prompts.size(), 1) << "the password must be asked once" << f.context();
+    EXPECT_TRUE(prompts[0].contains(QString("root@127.0.0.1:%1").arg(passwordSshd.port()))) << prompts[0].toStdString();
+    EXPECT_TRUE(onGuiThread) << "the password dialog must run on the GUI thread, not the worker";
+    EXPECT_EQ(f.panel->lastErrorKind(), int(ErrorKind::AuthFailed)) << f.context();
+    EXPECT_TRUE(f.panel->lastError().contains("a password")) << "the error says a password was tried" << f.context();
+
+    f.panel->listSerialDevices();
+    ASSERT_TRUE(f.waitIdle(30000)) << f.context();
+    EXPECT_EQ(prompts.size(), 2) << "a refused password must not be kept (it is asked again)";
+    const QString settings = readText(f.dir.filePath("ws/kobuki-studio.json"));
+    EXPECT_FALSE(settings.contains("not-the-password")) << "a password never reaches the settings";
 }
 
 TEST(DeployPanel, TargetSettingsAreSavedInTheWorkspaceWithoutAPasswordAndComeBack)
