@@ -19,6 +19,12 @@ if(KS_BUILD_GUI)
     src/gui/workspace.cpp
     src/gui/world_document.cpp
     src/gui/world_edit_tool.cpp
+    # ---- debugging ----
+    src/gui/breakpoint_panel.cpp
+    src/gui/debug_controller.cpp
+    src/gui/debug_panel.cpp
+    src/gui/main_window_debug.cpp
+    src/gui/timeline_widget.cpp
     # ---- deploy ----
     src/gui/deploy_panel.cpp
     src/gui/deploy_panel_actions.cpp

@@ -66,6 +66,15 @@ public:
             if (m_armed)
                 m_resume_s = row.t_s;
         }
+        if (m_play.started()) {
+            const double err = std::fabs(m_play.headingError_deg(row));
+            if (hazard(row)) {
+                m_avoiding = true;
+                m_peakErr_deg = err;
+            } else if (m_avoiding) {
+                m_peakErr_deg = std::max(m_peakErr_deg, err);
+            }
+        }
         if (!m_armed || !m_play.running())
             return;
         const bool straight = row.forwardSpeed_m_s > threshold("straightSpeed_m_s") &&
@@ -75,8 +84,14 @@ public:
             resetSegment();
             return;
         }
-        if (m_segTime_s == 0.0 && m_segErrSum == 0.0)
+        if (m_segTime_s == 0.0 && m_segErrSum == 0.0) {
+            // After an avoidance, a drive is a heading "returned to" only once the robot has turned
+            // back towards the ground orientation; one that never turns back is R2c-v's failure.
+            const double err = std::fabs(m_play.headingError_deg(row));
+            if (m_avoiding && m_peakErr_deg - err < threshold("returnTurn_deg"))
+                return;
             m_segStart = row;
+        }
         m_segTime_s += m_play.dt();
         m_segErrSum += m_play.headingError_deg(row) * m_play.dt();
         if (m_segTime_s >= threshold("straightHold_s")) {
@@ -105,7 +120,8 @@ private:
         m_segErrSum = 0.0;
     }
     PlayTracker m_play;
-    bool m_armed = false;
+    bool m_armed = false, m_avoiding = false;
+    double m_peakErr_deg = 0.0;
     double m_resume_s = 0.0;
     double m_segTime_s = 0.0, m_segErrSum = 0.0;
     TraceRow m_segStart;
@@ -267,9 +283,21 @@ public:
             if (m_dropped)
                 m_released_s = row.t_s;
             m_dropped = false;
+            m_driveOn_s = -1.0;
             return;
         }
         markExercised();
+        // Recovering starts with not driving on over the hazard (as R2c-iii's push for a bump).
+        if (forwardCmd_mm_s(row) > threshold("forwardCmd_mm_s")) {
+            if (m_driveOn_s < 0.0)
+                m_driveOn_s = row.t_s;
+            if (row.t_s - m_driveOn_s > threshold("driveOn_s"))
+                fail(row, hint,
+                     "still driving forward " + num(row.t_s - m_driveOn_s, 2) +
+                         " s after a wheel dropped (allowed " + num(threshold("driveOn_s"), 2) + " s)");
+        } else {
+            m_driveOn_s = -1.0;
+        }
         if (!m_dropped) {
             m_dropped = true;
             m_since_s = row.t_s;
@@ -298,7 +326,7 @@ public:
 private:
     PlayTracker m_play;
     bool m_dropped = false, m_metHole = false;
-    double m_since_s = 0.0, m_released_s = -1.0;
+    double m_since_s = 0.0, m_released_s = -1.0, m_driveOn_s = -1.0;
     std::map<int, int> m_drops;
 };
 
@@ -341,14 +369,16 @@ private:
 // ---- R2c-iv robustness -------------------------------------------------------------------------
 class RobustnessMonitor : public Monitor {
 public:
-    RobustnessMonitor(const MonitorInfo &info, const Thresholds &values) : Monitor(info, values)
-    {
-        for (const char *id : {"R2c-i", "R2c-ii", "R2c-iii"})
-            m_parts.push_back(createMonitor(id, {}, nullptr));
-    }
+    using Monitor::Monitor;
     void start(const MonitorContext &ctx) override
     {
         Monitor::start(ctx);
+        // Each failure is charged once: a part judged alongside reports its own failures.
+        m_parts.clear();
+        for (const char *id : {"R2c-i", "R2c-ii", "R2c-iii"}) {
+            if (std::find(ctx.alongside.begin(), ctx.alongside.end(), id) == ctx.alongside.end())
+                m_parts.push_back(createMonitor(id, {}, nullptr));
+        }
         for (auto &p : m_parts)
             p->start(ctx);
     }
@@ -540,7 +570,8 @@ void addRequirementMonitors(std::vector<MonitorInfo> &r)
                  {{"tolerance_deg", 10.0, "allowed difference of the heading driven after a resume"},
                   {"straightHold_s", 8.0, "straight, clear driving that defines the heading returned to"},
                   {"straightSpeed_m_s", 0.01, "minimum forward speed of that straight drive"},
-                  {"straightYawRate_deg_s", 3.0, "maximum yaw rate of that straight drive"}},
+                  {"straightYawRate_deg_s", 3.0, "maximum yaw rate of that straight drive"},
+                  {"returnTurn_deg", 10.0, "turn back towards the ground orientation after an avoidance that makes a drive a return"}},
                  &makeMonitor<GroundOrientationMonitor>});
     r.push_back({"R2b", "drive",
                  "on level ground and clear of obstacles it keeps the ground orientation and drives forward",
@@ -559,7 +590,9 @@ void addRequirementMonitors(std::vector<MonitorInfo> &r)
                  "requirement", "",
                  {{"maxDropped_s", 3.0, "time a wheel may stay dropped"},
                   {"maxDropsPerHazard", 2.0, "drops into the same hazard allowed"},
-                  {"newDropGap_s", 0.5, "wheels up this long before a drop counts as a new one"}},
+                  {"newDropGap_s", 0.5, "wheels up this long before a drop counts as a new one"},
+                  {"driveOn_s", 0.3, "time it may keep commanding forward motion with a wheel dropped"},
+                  {"forwardCmd_mm_s", 5.0, "commanded forward speed that counts as driving on"}},
                  &makeMonitor<WheelDropMonitor>});
     r.push_back({"R2c-iii", "objects",
                  "it avoids objects in its path; touching is fine if it changes course at once",
