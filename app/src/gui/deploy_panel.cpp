@@ -38,6 +38,7 @@ const char *const kStepKeys[] = {"build", "connect", "login", "preflight", "uplo
 const char *const kStepTitles[] = {"Build", "Connect", "Log in", "Pre-flight", "Upload",
                                    "Stop previous", "Start", "Running"};
 constexpr int kStepCount = 8;
+constexpr int kTime = 1, kStatus = 2;   // columns of the step list
 
 QPushButton *button(const QString &text, const QString &tip, QWidget *parent)
 {
@@ -129,6 +130,7 @@ void DeployPanel::buildUi()
     m_stopButton = button(tr("Stop"), tr("SIGTERM: the runtime commands zero speed, then exits"), this);
     m_estopButton = button(tr("E-stop"), tr("SIGKILL at once, then a zero-speed command on the serial "
                                             "port, even if the controller hangs"), this);
+    m_estopButton->setObjectName(QStringLiteral("estopButton"));
     m_estopButton->setStyleSheet(QStringLiteral("QPushButton{color:white;background:#c02020;"
                                                 "font-weight:bold;padding:3px 12px;}"
                                                 "QPushButton:disabled{background:#d8a0a0;}"));
@@ -213,11 +215,21 @@ void DeployPanel::buildUi()
     m_toolchain->setToolTip(tr("A detected cross compiler, or type the path of another one"));
     m_sysroot = new QLineEdit(tcBox);
     m_sysroot->setPlaceholderText(tr("none (NI's toolchain: its cortexa9-vfpv3 sysroot)"));
+    m_myRioLib = new QLineEdit(tcBox);
+    m_myRioLib->setPlaceholderText(tr("none (stand-ins; accelerometer and LEDs read as zero)"));
+    m_myRioLib->setToolTip(tr("Folder of NI's \"C Support for myRIO\" (MyRio.h, MyRio.c, NiFpga.c): "
+                              "compiled in instead of the stand-ins, for the accelerometer and LEDs"));
+    m_bitfile = new QLineEdit(tcBox);
+    m_bitfile->setPlaceholderText(tr("none (NI's default personality)"));
+    m_bitfile->setToolTip(tr("An FPGA bitfile (.lvbitx) to upload beside the program at each deploy, "
+                             "where NI's myRIO library opens it"));
     m_toolchainLabel = new QLabel(tcBox);
     m_toolchainLabel->setWordWrap(true);
     m_toolchainLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     tcForm->addRow(tr("Compiler"), m_toolchain);
     tcForm->addRow(tr("Sysroot"), m_sysroot);
+    tcForm->addRow(tr("myRIO C library"), m_myRioLib);
+    tcForm->addRow(tr("FPGA bitfile"), m_bitfile);
     tcForm->addRow(m_toolchainLabel);
     settingsLayout->addWidget(tcBox);
 
@@ -251,14 +263,18 @@ void DeployPanel::buildUi()
     auto *middle = new QSplitter(Qt::Vertical, split);
     m_steps = new QTreeWidget(middle);
     m_steps->setColumnCount(3);
-    m_steps->setHeaderLabels({tr("Step"), tr("Status"), tr("Time")});
+    m_steps->setHeaderLabels({tr("Step"), tr("Time"), tr("Status")});
     m_steps->setRootIsDecorated(false);
     m_steps->setUniformRowHeights(true);
-    m_steps->header()->setSectionResizeMode(1, QHeaderView::Stretch);
+    m_steps->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    m_steps->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    m_steps->header()->setStretchLastSection(true);
     for (int i = 0; i < kStepCount; ++i)
         new QTreeWidgetItem(m_steps, {tr(kStepTitles[i]), QString(), QString()});
-    m_steps->setMinimumHeight(120);
+    m_steps->setMinimumHeight(150);
     m_log = new ConsolePanel(middle);
+    m_log->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_log->setMinimumHeight(100);
     m_log->setPlaceholderText(tr("The program's output on the target (or on the virtual Kobuki) "
                                  "appears here."));
     middle->addWidget(m_steps);
@@ -271,9 +287,10 @@ void DeployPanel::buildUi()
     m_view->setWorld(&m_world);
     m_view->setMinimumWidth(220);
     m_view->setToolTip(tr("The virtual Kobuki: click B0 (or Play) to start the controller"));
+    m_view->hide();   // shown from the first run on the virtual Kobuki
     split->addWidget(m_view);
     split->setStretchFactor(1, 1);
-    split->setSizes({340, 520, 300});
+    split->setSizes({330, 620, 280});
 
     connect(m_deployButton, &QPushButton::clicked, this, &DeployPanel::deployRequested);
     connect(m_stopButton, &QPushButton::clicked, this, &DeployPanel::stopProgram);
@@ -290,7 +307,8 @@ void DeployPanel::buildUi()
         if (!m_applying)
             emit settingsChanged();
     };
-    for (QLineEdit *e : {m_host, m_user, m_identity, m_knownHosts, m_remoteDir, m_runPrefix, m_sysroot})
+    for (QLineEdit *e : {m_host, m_user, m_identity, m_knownHosts, m_remoteDir, m_runPrefix, m_sysroot, m_myRioLib,
+                         m_bitfile})
         connect(e, &QLineEdit::editingFinished, this, changed);
     connect(m_port, &QSpinBox::valueChanged, this, changed);
     connect(m_timeout, &QSpinBox::valueChanged, this, changed);
@@ -372,6 +390,8 @@ QJsonObject DeployPanel::settings() const
     o[QStringLiteral("usePassword")] = m_usePassword->isChecked();
     o[QStringLiteral("compiler")] = m_toolchain->currentText().trimmed();
     o[QStringLiteral("sysroot")] = m_sysroot->text().trimmed();
+    o[QStringLiteral("myRioLibrary")] = m_myRioLib->text().trimmed();
+    o[QStringLiteral("bitfile")] = m_bitfile->text().trimmed();
     o[QStringLiteral("virtualBuild")] = m_virtualBuild->currentData().toString();
     return o;
 }
@@ -396,6 +416,8 @@ void DeployPanel::applySettings(const QJsonObject &s)
     else if (m_toolchain->count() > 0)
         m_toolchain->setCurrentIndex(0);
     m_sysroot->setText(s.value(QStringLiteral("sysroot")).toString());
+    m_myRioLib->setText(s.value(QStringLiteral("myRioLibrary")).toString());
+    m_bitfile->setText(s.value(QStringLiteral("bitfile")).toString());
     const int vb = m_virtualBuild->findData(s.value(QStringLiteral("virtualBuild")).toString(QStringLiteral("host")));
     m_virtualBuild->setCurrentIndex(vb >= 0 ? vb : 0);
     m_applying = false;
@@ -429,6 +451,8 @@ ks::deploy::DeployOptions DeployPanel::options() const
     }
     o.runPrefix = m_runPrefix->text().trimmed().toStdString();
     o.serialDevice = m_serial->currentText().trimmed().toStdString();
+    if (!m_bitfile->text().trimmed().isEmpty())
+        o.extraFiles.push_back(m_bitfile->text().trimmed().toStdString());
     return o;
 }
 
@@ -454,9 +478,8 @@ void DeployPanel::resetSteps(bool withBuild)
         QTreeWidgetItem *it = m_steps->topLevelItem(i);
         if (i == 0 && !withBuild)
             continue;
-        it->setText(1, QString());
-        it->setText(2, QString());
-        it->setForeground(1, QColor(90, 90, 90));
+        it->setText(kTime, QString());
+        it->setText(kStatus, QString());
     }
     m_currentStep = -1;
 }
@@ -468,22 +491,22 @@ void DeployPanel::markStep(int index, const QString &status, bool done)
     // Close the previous step with its duration.
     if (m_currentStep >= 0 && m_currentStep != index) {
         QTreeWidgetItem *prev = m_steps->topLevelItem(m_currentStep);
-        if (prev->text(2).isEmpty())
-            prev->setText(2, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
-        if (!prev->text(1).startsWith(tr("failed")))
-            prev->setForeground(1, QColor(20, 130, 40));
+        if (prev->text(kTime).isEmpty())
+            prev->setText(kTime, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
+        if (!prev->text(kStatus).startsWith(tr("failed")))
+            prev->setForeground(kStatus, QColor(20, 130, 40));
         m_stepClock.restart();
     }
     if (m_currentStep != index && !m_stepClock.isValid())
         m_stepClock.start();
     m_currentStep = index;
     QTreeWidgetItem *it = m_steps->topLevelItem(index);
-    it->setText(1, status);
+    it->setText(kStatus, status);
     if (done) {
-        it->setText(2, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
-        it->setForeground(1, QColor(20, 130, 40));
+        it->setText(kTime, tr("%1 s").arg(double(m_stepClock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
+        it->setForeground(kStatus, QColor(20, 130, 40));
     } else {
-        it->setForeground(1, QColor(16, 96, 192));
+        it->setForeground(kStatus, status.startsWith(tr("failed")) ? QColor(192, 32, 32) : QColor(16, 96, 192));
     }
 }
 
@@ -492,7 +515,8 @@ QString DeployPanel::stepStatus(const QString &step) const
     for (int i = 0; i < kStepCount; ++i) {
         if (step == QLatin1String(kStepKeys[i])) {
             const QTreeWidgetItem *it = m_steps->topLevelItem(i);
-            return it->text(2).isEmpty() ? it->text(1) : it->text(1) + QStringLiteral(" (") + it->text(2) + ')';
+            return it->text(kTime).isEmpty() ? it->text(kStatus)
+                                             : it->text(kStatus) + QStringLiteral(" (") + it->text(kTime) + ')';
         }
     }
     return {};

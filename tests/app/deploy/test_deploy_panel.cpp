@@ -11,10 +11,14 @@
 #include <gtest/gtest.h>
 
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPushButton>
 #include <QTest>
+#include <QThread>
 
 #include <cmath>
 #include <cstdio>
@@ -78,6 +82,24 @@ struct PanelFixture {
     QString remote;
 };
 
+/** With KS_DEPLOY_SCREENSHOTS=DIR set, saves the window with the Deploy dock in front (docs). */
+void maybeScreenshot(MainWindow &window, const QString &name)
+{
+    const QString dir = qEnvironmentVariable("KS_DEPLOY_SCREENSHOTS");
+    if (dir.isEmpty())
+        return;
+    if (auto *dock = window.findChild<QDockWidget *>("deployDock")) {
+        dock->show();
+        dock->raise();
+        window.resizeDocks({dock}, {380}, Qt::Vertical);
+    }
+    if (auto *plots = window.findChild<QDockWidget *>("plotsDock"))
+        plots->hide();   // the whole width for the Deploy dock
+    QTest::qWait(300);
+    window.grab().save(dir + "/" + name);
+    window.deployPanel()->grab().save(dir + "/" + QString(name).replace(".png", "_panel.png"));
+}
+
 ks::sim::VirtualKobukiConfig vkConfig(const std::string &link)
 {
     ks::sim::VirtualKobukiConfig cfg;
@@ -91,7 +113,7 @@ ks::sim::VirtualKobukiConfig vkConfig(const std::string &link)
 
 } // namespace
 
-TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
+TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopAndEstopLeaveZeroSpeed)
 {
     PanelFixture f;
     const auto arm = ks::deploy::defaultToolchain();
@@ -138,19 +160,45 @@ TEST(DeployPanel, DeploysTheTemplateStreamsItsLogAndStopLeavesZeroSpeed)
     const int pid2 = readText(f.remote + "/kobuki-robot.pid").trimmed().toInt();
     EXPECT_NE(pid2, pid) << "the new deploy must start a new process";
     EXPECT_FALSE(alive(pid)) << "deploying again must stop the previous instance (PID " << pid << ")";
+    QTest::qWait(1000);
+    maybeScreenshot(*f.window, "deploy_running.png");
+
+    auto driveAfterPlay = [&](const char *when) {
+        QTest::qWait(300);
+        const ks::sim::Pose from = vk.vk.latestRow().pose;
+        vk.vk.press(0);
+        EXPECT_TRUE(waitFor([&] { return ks::test::distance(vk.vk.latestRow().pose, from) > 0.03; }, 10000))
+            << "after Play the program must drive the virtual Kobuki (" << when << ")" << f.context();
+    };
+    driveAfterPlay("after the second deploy");
 
     f.panel->stopProgram();
     ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000))
         << "Stop must finish" << f.context();
-    EXPECT_FALSE(alive(pid2)) << "after Stop the program (PID " << pid2 << ") must be gone";
     EXPECT_EQ(f.panel->lastError(), "") << "Stop must succeed" << f.context();
-    EXPECT_FALSE(alive(pid)) << "after Stop the program (PID " << pid << ") must be gone";
+    EXPECT_FALSE(alive(pid2)) << "after Stop the program (PID " << pid2 << ") must be gone";
     EXPECT_TRUE(f.panel->logText().contains("stopped")) << f.context();
+    QTest::qWait(200);
+    EXPECT_EQ(vk.vk.latestCommand().speed_mm_s, 0) << "after Stop the last command must be zero speed";
+
+    // Once more, then the E-stop: SIGKILL, and the zero-speed command comes from --stop-only.
+    QTest::mouseClick(deploy, Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return f.panel->clickToRunning_s() > 0 && !f.panel->busy(); }, 60000)) << f.context();
+    const int pid3 = readText(f.remote + "/kobuki-robot.pid").trimmed().toInt();
+    driveAfterPlay("before the e-stop");
+    ASSERT_NE(vk.vk.latestCommand().speed_mm_s, 0) << "the robot must be driving before the e-stop";
+    auto *estop = f.panel->findChild<QPushButton *>("estopButton");
+    ASSERT_NE(estop, nullptr);
+    QTest::mouseClick(estop, Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000))
+        << "the e-stop must finish" << f.context();
+    EXPECT_EQ(f.panel->lastError(), "") << "the e-stop must succeed" << f.context();
+    EXPECT_FALSE(alive(pid3)) << "after the e-stop the program (PID " << pid3 << ") must be gone";
     QTest::qWait(200);
     ASSERT_TRUE(vk.finish()) << vk.error();
     ASSERT_FALSE(vk.vk.commands().empty());
     EXPECT_EQ(vk.vk.commands().back().speed_mm_s, 0)
-        << "the last command the virtual Kobuki saw after Stop must be zero speed";
+        << "the last command the virtual Kobuki saw after the e-stop must be zero speed";
 }
 
 TEST(DeployPanel, CompileErrorsOfTheRobotBuildGoToTheDiagnosticsPanel)
@@ -272,6 +320,78 @@ TEST(DeployPanel, ErrorsNameTheProblemUnreachableHostAndMissingRemoteFolder)
     EXPECT_TRUE(f.panel->lastError().contains("no/such/folder")) << "the message must name the folder" << f.context();
 }
 
+TEST(DeployPanel, AKeyTheTargetDoesNotKnowIsARefusedLogin)
+{
+    PanelFixture f;
+    const QString key = f.dir.filePath("unknown_key");
+    int rc = 0;
+    ks::test::runProgram("ssh-keygen", {"-q", "-t", "ed25519", "-N", "", "-f", key}, &rc);
+    ASSERT_EQ(rc, 0);
+    f.panel->setField("identity", key);
+    f.panel->setField("usePassword", false);
+    f.panel->listSerialDevices();
+    ASSERT_TRUE(f.waitIdle(20000)) << f.context();
+    EXPECT_EQ(f.panel->lastErrorKind(), int(ErrorKind::AuthFailed)) << f.context();
+    EXPECT_TRUE(f.panel->lastError().contains("refused the login")) << f.context();
+    EXPECT_TRUE(f.panel->lastError().contains("install your public key")) << "the hint says how to fix it";
+}
+
+TEST(DeployPanel, APasswordIsAskedOnTheGuiThreadAndARefusedOneIsNotKept)
+{
+    PanelFixture f;
+    ks::test::LoopbackSshd passwordSshd(true, true);
+    ASSERT_EQ(passwordSshd.error(), "");
+    const QString key = f.dir.filePath("not_installed");
+    int rc = 0;
+    ks::test::runProgram("ssh-keygen", {"-q", "-t", "ed25519", "-N", "", "-f", key}, &rc);
+    ASSERT_EQ(rc, 0);
+    f.panel->setField("port", passwordSshd.port());
+    f.panel->setField("knownHosts", QString::fromStdString(passwordSshd.writeKnownHosts()));
+    f.panel->setField("identity", key);   // not on the target: the login falls back to a password
+    f.panel->setField("usePassword", true);
+    QStringList prompts;
+    bool onGuiThread = false;
+    f.panel->setPasswordAsker([&](const QString &prompt) -> std::optional<QString> {
+        prompts << prompt;
+        onGuiThread = QThread::currentThread() == f.panel->thread();
+        return QString("not-the-password");
+    });
+    f.panel->listSerialDevices();
+    ASSERT_TRUE(f.waitIdle(30000)) << f.context();
+    ASSERT_EQ(prompts.size(), 1) << "the password must be asked once" << f.context();
+    EXPECT_TRUE(prompts[0].contains(QString("root@127.0.0.1:%1").arg(passwordSshd.port()))) << prompts[0].toStdString();
+    EXPECT_TRUE(onGuiThread) << "the password dialog must run on the GUI thread, not the worker";
+    EXPECT_EQ(f.panel->lastErrorKind(), int(ErrorKind::AuthFailed)) << f.context();
+    EXPECT_TRUE(f.panel->lastError().contains("a password")) << "the error says a password was tried" << f.context();
+
+    f.panel->listSerialDevices();
+    ASSERT_TRUE(f.waitIdle(30000)) << f.context();
+    EXPECT_EQ(prompts.size(), 2) << "a refused password must not be kept (it is asked again)";
+    const QString settings = readText(f.dir.filePath("ws/kobuki-studio.json"));
+    EXPECT_FALSE(settings.contains("not-the-password")) << "a password never reaches the settings";
+}
+
+TEST(DeployPanel, TargetSettingsAreSavedInTheWorkspaceWithoutAPasswordAndComeBack)
+{
+    PanelFixture f;
+    f.panel->setField("host", "10.0.0.9");
+    f.panel->setField("serial", "/dev/ttyS2");
+    const QString json = readText(f.dir.filePath("ws/kobuki-studio.json"));
+    EXPECT_TRUE(json.contains("10.0.0.9")) << "the target is saved in the workspace: " << json.toStdString();
+    const QJsonObject saved = QJsonDocument::fromJson(json.toUtf8()).object().value("deploy").toObject();
+    EXPECT_EQ(saved.value("host").toString(), "10.0.0.9");
+    for (const QString &k : saved.keys())
+        EXPECT_NE(k.toLower(), "password") << "no password is ever saved: " << json.toStdString();
+
+    auto other = ks::app::test::makeTestWindow();
+    EXPECT_EQ(other->deployPanel()->settings().value("host").toString(), "172.22.11.2")
+        << "a new window starts with the myRIO's USB address";
+    ASSERT_TRUE(other->openController(f.dir.filePath("ws/kobukiNavigationStatechart.c")));
+    EXPECT_EQ(other->deployPanel()->settings().value("host").toString(), "10.0.0.9")
+        << "opening the workspace brings its deploy target back";
+    EXPECT_EQ(other->deployPanel()->settings().value("serial").toString(), "/dev/ttyS2");
+}
+
 TEST(DeployPanel, GenerateKeyPairMakesAnEd25519KeyAndSelectsIt)
 {
     PanelFixture f;
@@ -290,6 +410,7 @@ TEST(DeployPanel, GenerateKeyPairMakesAnEd25519KeyAndSelectsIt)
 TEST(DeployPanel, VirtualKobukiButtonDrivesTheSimulatedRobotAfterPlayAndStopLeavesZeroSpeed)
 {
     PanelFixture f;
+    ASSERT_TRUE(f.window->selectWorld("empty"));
     f.window->runOnVirtualKobuki();
     VirtualKobukiRun *run = f.panel->virtualRun();
     ASSERT_TRUE(waitFor([&] { return run->connected(); }, 60000))
@@ -303,6 +424,9 @@ TEST(DeployPanel, VirtualKobukiButtonDrivesTheSimulatedRobotAfterPlayAndStopLeav
     EXPECT_GT(ks::test::distance(f.panel->virtualView()->row().pose, start), 0.02)
         << "the panel's view must show the robot where the virtual Kobuki is";
     EXPECT_TRUE(f.panel->logText().contains("kobuki-robot")) << "the program's output must stream" << f.context();
+    if (!qEnvironmentVariableIsEmpty("KS_DEPLOY_SCREENSHOTS"))
+        QTest::qWait(4000);   // a side and a turn of the square for the picture
+    maybeScreenshot(*f.window, "deploy_virtual_kobuki.png");
 
     f.panel->stopVirtualKobuki();
     ASSERT_TRUE(waitFor([&] { return !run->isActive(); }, 10000)) << "Stop must end the run" << f.context();
