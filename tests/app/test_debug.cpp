@@ -146,11 +146,24 @@ TEST(Debugger, StopsAtTheBumpStepsExplainsScrubsBackAndContinuesFromThere)
         return n;
     }();
     ASSERT_EQ(why.lines.size(), outgoing) << "why-not does not list every outgoing transition of " << why.state.toStdString();
+    // The chart variable the guard compares with comes from the worker, with this tick's value.
+    const auto &names = f.run()->variableNames();
+    const auto at = std::find(names.begin(), names.end(), std::string("distanceAtManeuverStart"));
+    ASSERT_NE(at, names.end()) << "the worker does not report distanceAtManeuverStart";
+    ASSERT_GT(f.run()->rowVariables().size(), size_t(hit.tick)) << "no variables for the hit row";
+    const double start = f.run()->rowVariables()[hit.tick][size_t(at - names.begin())];
     bool sawNetDistance = false;
     for (const auto &line : why.lines) {
         EXPECT_FALSE(line.verdict.isEmpty()) << line.transition.toStdString() << " has no verdict";
-        if (line.guard.contains("netDistance"))
+        if (line.guard.contains("netDistance")) {
             sawNetDistance = line.values.contains(QStringLiteral("netDistance = %1").arg(hit.netDistance));
+            EXPECT_TRUE(line.values.contains(QStringLiteral("distanceAtManeuverStart = %1").arg(start)))
+                << "the guard's values lack distanceAtManeuverStart = " << start << ": " << line.values.toStdString();
+            const bool expected = std::abs(hit.netDistance - int(start)) >= 250;
+            EXPECT_EQ(line.fires, expected) << "DRIVE -> TURN is said to " << (line.fires ? "fire" : "not fire")
+                                            << " with netDistance = " << hit.netDistance
+                                            << " and distanceAtManeuverStart = " << start;
+        }
         if (line.guard.contains("sensors.buttons.B0") && !line.guard.contains('!')) {
             EXPECT_FALSE(line.fires) << "the pause transition is said to fire although B0 is up";
         }
@@ -308,4 +321,55 @@ TEST(Debugger, F9OnACaseLineBreaksOnEnteringThatStateAndMarksTheMargin)
     f.window->buildAndRun();
     ASSERT_TRUE(waitFor([&] { return f.run()->phase() == RunController::Phase::Running; }, 60000)) << f.console();
     EXPECT_TRUE(editor->debugMarkLines().contains(caseLine)) << "the margin does not mark line " << caseLine;
+}
+
+// "Change the guard, and continue from there": the past stays, the edited chart takes over with
+// the old run's variables.
+TEST(Debugger, AfterEditingAGuardContinueFromHereKeepsThePastAndRunsTheNewCode)
+{
+    DebugFixture f(true);
+    QString error;
+    ASSERT_GT(f.debug()->addCondition(kBumpCondition, &error), 0) << error.toStdString();
+    f.startAndPlay();
+    ASSERT_TRUE(f.waitStopped()) << "the run never bumped; console: " << f.console();
+    const auto original = f.run()->rows();
+    const TraceRow hit = original.back();
+    size_t back = 0;
+    while (back + 1 < original.size() && original[back].t_s < hit.t_s - 2.0)
+        ++back;
+    // From there, the first tick where it drives towards the box (it may still be turning).
+    while (back + 1 < original.size() && f.debug()->stateName(original[back].state) != "DRIVE")
+        ++back;
+    ASSERT_LT(back + 5, original.size()) << "the robot was not driving shortly before the bump";
+    f.window->scrubTo(int(back));
+
+    // Turn after 50 mm instead of the side length, then continue from the scrubbed tick.
+    ks::editor::ChartEditor *chart = f.window->chartEditor();
+    ks::editor::ChartDocument *doc = chart->document();
+    QString turn;
+    for (const auto &t : doc->chart().transitions)
+        if (doc->chart().node(t.target)->name == "TURN" && doc->chart().node(t.source)->name == "DRIVE")
+            turn = t.id;
+    ASSERT_FALSE(turn.isEmpty()) << "the template chart has no DRIVE -> TURN transition";
+    ASSERT_TRUE(doc->setField(turn, ks::editor::ChartField::Guard, "abs(netDistance - distanceAtManeuverStart) >= 50"));
+    for (const auto &bp : f.debug()->breakpoints())
+        f.debug()->remove(bp.id);
+    f.debug()->toggleEnterState("TURN");
+    ASSERT_TRUE(f.window->continueFromHere());
+    ASSERT_TRUE(waitFor([&] { return !f.run()->lastSwapReport().isEmpty() && !f.run()->resyncing() &&
+                                     f.run()->phase() == RunController::Phase::Paused &&
+                                     f.run()->rows().size() > back + 1; }, 60000))
+        << "the edited chart never entered TURN; console: " << f.console();
+    const auto &rows = f.run()->rows();
+    for (size_t i = 0; i <= back; ++i)
+        ASSERT_TRUE(sameRow(rows[i], original[i])) << "the past changed at tick " << i << " after continue from here";
+    EXPECT_EQ(f.debug()->stateName(rows.back().state), "TURN");
+    EXPECT_LT(rows.size(), original.size()) << "the edited guard did not turn before the original run bumped";
+    EXPECT_NE(f.debug()->stateName(original[rows.size() - 1].state), "TURN")
+        << "the original run was turning at that tick too: the edit made no difference";
+    EXPECT_TRUE(f.run()->lastSwapReport().contains("distanceAtManeuverStart"))
+        << "the hot swap did not carry the chart variable over: " << f.run()->lastSwapReport().toStdString();
+    EXPECT_NE(f.console().find("Edited controller runs from tick " + std::to_string(original[back].tick + 1)),
+              std::string::npos)
+        << "the console does not say from which tick the edited chart runs: " << f.console();
 }

@@ -78,8 +78,16 @@ DebugController::~DebugController()
     m_run->setBreakCheck({});
 }
 
-void DebugController::setProgram(const QString &sourcePath, std::optional<ks::editor::Chart> chart)
+void DebugController::setProgram(const QString &sourcePath, std::optional<ks::editor::Chart> chart,
+                                 const QString &modulePath)
 {
+    m_programKnown = true;
+    m_declared.clear();
+    if (!modulePath.isEmpty()) {
+        // The statics the worker reports with every row, known before the run starts.
+        std::string why;
+        m_declared = dbg::declaredVariables(sourcePath.toStdString(), modulePath.toStdString(), &why);
+    }
     QFile f(sourcePath);
     m_source = f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
     m_chart = std::move(chart);
@@ -215,7 +223,10 @@ int DebugController::addAnyStateChange()
 int DebugController::addCondition(const QString &text, QString *error)
 {
     dbg::ExprError e;
-    if (!dbg::Expr::compile(text.toStdString(), exprOptions(), &e)) {
+    // Before the first build the controller's statics are not known yet: an unknown name is
+    // checked again when the program is known (the Breakpoints list shows the problem then).
+    if (!dbg::Expr::compile(text.toStdString(), exprOptions(), &e) &&
+        (m_programKnown || e.message.find("unknown identifier") == std::string::npos)) {
         if (error)
             *error = tr("column %1: %2").arg(e.column).arg(QString::fromStdString(e.message));
         return 0;
@@ -322,12 +333,16 @@ dbg::ExprOptions DebugController::exprOptions() const
     if (m_chart)
         for (const auto &v : m_chart->variables)
             options.variables.push_back({v.name.toStdString(), typeOf(v.isConstant ? QString() : v.type, v.initial)});
-    for (const auto &name : m_run->variableNames()) {
+    auto addVariable = [&](const std::string &name, dbg::ExprType type) {
         const bool known = std::any_of(options.variables.begin(), options.variables.end(),
                                        [&](const dbg::VariableDecl &d) { return d.name == name; });
         if (!known)
-            options.variables.push_back({name, dbg::ExprType::Double});
-    }
+            options.variables.push_back({name, type});
+    };
+    for (const auto &d : m_declared)
+        addVariable(d.name, d.type);
+    for (const auto &name : m_run->variableNames())
+        addVariable(name, dbg::ExprType::Double);
     return options;
 }
 

@@ -75,7 +75,8 @@ public:
      * The program of the next run: its C source (state names are read from its enum) and, when it
      * was generated from a statechart, that chart (nullopt for hand-written C).
      */
-    void setProgram(const QString &sourcePath, std::optional<ks::editor::Chart> chart);
+    void setProgram(const QString &sourcePath, std::optional<ks::editor::Chart> chart,
+                    const QString &modulePath = QString());
     /** What monitor breakpoints need to know about the world (like the live lamps). */
     void setMonitorContext(const ks::sim::MonitorContext &context);
 
@@ -142,6 +143,8 @@ private:
     std::optional<ks::editor::Chart> m_chart;
     QStringList m_stateNames;
     QStringList m_leafIds;                 ///< chart: leaf id by state value
+    std::vector<ks::sim::debug::VariableDecl> m_declared;   ///< the controller's statics (hand-written C)
+    bool m_programKnown = false;
     ks::sim::MonitorContext m_monitorContext;
     QList<DebugBreakpoint> m_breakpoints;
     int m_nextId = 1;

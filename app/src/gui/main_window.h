@@ -179,6 +179,8 @@ private:
     void onOpenChartAction();
     bool chartTabIsCurrent() const;
     void buildAndRunChart();
+    /** Saves the chart and generates its C into generated/; the file's path, empty on errors. */
+    QString generateChartC();
     void feedMonitors();
     void updateLamps();
     ks::sim::SimConfig simConfig() const;

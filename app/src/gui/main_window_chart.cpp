@@ -73,12 +73,12 @@ bool MainWindow::chartTabIsCurrent() const
     return m_chart && m_tabs->currentWidget() == m_chart;
 }
 
-void MainWindow::buildAndRunChart()
+QString MainWindow::generateChartC()
 {
     QString error;
     if (!m_chart->save(QString(), &error)) {
         m_warn(tr("Build & Run"), tr("The statechart could not be saved: %1").arg(error));
-        return;
+        return {};
     }
     // The generated C goes beside the chart, in generated/, never over a hand-written controller.
     const QDir dir(QFileInfo(m_chartPath).absolutePath());
@@ -91,11 +91,19 @@ void MainWindow::buildAndRunChart()
         for (const QString &line : QString::fromStdString(genError).split('\n'))
             if (!line.isEmpty())
                 m_console->appendLine(line, ConsolePanel::Kind::Error);
-        return;
+        return {};
     }
+    m_console->appendLine(tr("Generated %1 from the statechart").arg(out), ConsolePanel::Kind::Event);
+    return out;
+}
+
+void MainWindow::buildAndRunChart()
+{
+    const QString out = generateChartC();
+    if (out.isEmpty())
+        return;
     setWorldEditMode(false);
     m_diagnostics->setDiagnostics({});
-    m_console->appendLine(tr("Generated %1 from the statechart").arg(out), ConsolePanel::Kind::Event);
     m_run->buildAndRun(out, m_worldDoc->world(), simConfig());
     updateRunActions();
 }

@@ -196,7 +196,7 @@ void MainWindow::onDebugBuildFinished(bool ok)
         if (QFileInfo(generated).absoluteFilePath() == QFileInfo(source).absoluteFilePath())
             chart = m_chart->document()->chart();
     }
-    m_debug->setProgram(source, chart);
+    m_debug->setProgram(source, chart, QString::fromStdString(build.modulePath));
     ks::sim::MonitorContext context;
     context.world = &m_worldDoc->world();
     context.goal = m_worldDoc->world().goal;
@@ -273,14 +273,16 @@ void MainWindow::scrubTo(int index)
 
 bool MainWindow::debugShouldContinue() const
 {
-    return m_run->phase() == RunController::Phase::Paused && !m_editor->isModified() && !m_chartModified;
+    // While stopped, F5 continues; an edit made while stopped is swapped in (continue from here).
+    return m_run->phase() == RunController::Phase::Paused && m_workspace->isOpen();
 }
 
 void MainWindow::debugContinue()
 {
     if (m_run->phase() != RunController::Phase::Paused)
         return;
-    if (m_shownRow >= 0 && size_t(m_shownRow) + 1 < m_run->rows().size()) {
+    const bool edited = m_debug->isChartRun() ? m_chartModified : m_editor->isModified();
+    if (edited || (m_shownRow >= 0 && size_t(m_shownRow) + 1 < m_run->rows().size())) {
         // Scrubbed back: the run goes on from the tick shown.
         continueFromHere();
         return;
@@ -297,13 +299,24 @@ bool MainWindow::continueFromHere()
         return false;
     }
     const size_t index = m_shownRow >= 0 ? size_t(m_shownRow) : rows.size() - 1;
-    if (m_editor->isModified() || m_chartModified)
-        m_console->appendLine(tr("Continuing with the controller that was running: applying edits in a "
-                                 "running simulation (hot swap) comes with the isolated worker's swap."),
-                              ConsolePanel::Kind::Event);
     const uint32_t tick = rows[index].tick;
+    const bool chartEdited = m_debug->isChartRun() && m_chartModified;
+    const bool codeEdited = !m_debug->isChartRun() && m_editor->isModified();
     m_shownRow = -1;
-    return m_run->rewindTo(tick, true);
+    if (!chartEdited && !codeEdited)
+        return m_run->rewindTo(tick, true);
+    // Edited: rebuild, replay the old code to the tick, then the new code takes over (hot swap).
+    QString source;
+    if (chartEdited) {
+        source = generateChartC();
+    } else if (save()) {
+        source = m_workspace->controllerPath();
+    }
+    if (source.isEmpty())
+        return false;
+    m_editor->setMarkers({});
+    m_run->rebuildAndContinueFrom(source, tick);
+    return true;
 }
 
 void MainWindow::toggleBreakpointAtCursor()

@@ -27,12 +27,29 @@ RunController::RunController(QObject *parent)
     connect(m_frame, &QTimer::timeout, this, &RunController::onFrame);
     connect(m_buildWatcher, &QFutureWatcher<ks::sim::ControllerBuild>::finished, this,
             &RunController::onBuilt);
+    m_swapWatcher = new QFutureWatcher<ks::sim::ControllerBuild>(this);
+    connect(m_swapWatcher, &QFutureWatcher<ks::sim::ControllerBuild>::finished, this, [this] {
+        ks::sim::ControllerBuild build = m_swapWatcher->result();
+        m_build = build;
+        emit buildFinished(build.ok);
+        if (!build.ok) {
+            emit runEvent(tr("The edited controller does not build; the run stays where it is"), true);
+            return;
+        }
+        const uint32_t tick = m_swapFromTick;
+        // The future after `tick` is rewritten by the new code: later swaps no longer apply.
+        while (!m_swaps.empty() && m_swaps.back().atTick > tick)
+            m_swaps.pop_back();
+        m_swaps.push_back({tick + 1, std::move(build)});
+        rewindTo(tick, true);
+    });
     m_clock.start();
 }
 
 RunController::~RunController()
 {
     m_buildWatcher->waitForFinished();
+    m_swapWatcher->waitForFinished();
 }
 
 void RunController::setFramePeriod(int ms) { m_frame->setInterval(ms); }
@@ -88,6 +105,9 @@ bool RunController::startWorker(const ks::sim::WorldDef &world, const ks::sim::S
     emit rowsCleared();
     m_inputs.clear();
     m_replayMismatches = 0;
+    m_baseBuild = m_build;
+    m_swaps.clear();
+    m_lastSwapReport.clear();
     m_tickDebt = 0;
     m_stepsPending = 0;
     for (bool &b : m_buttons)
@@ -123,10 +143,12 @@ bool RunController::startWorker(const ks::sim::WorldDef &world, const ks::sim::S
 
 bool RunController::launchWorker(std::string *error)
 {
-    m_runner = std::make_unique<ks::sim::InteractiveRun>(m_build, m_spec);
+    m_runner = std::make_unique<ks::sim::InteractiveRun>(m_baseBuild, m_spec);
     m_requested = 0;
     m_received = 0;
     m_nextInput = 0;
+    m_nextSwap = 0;
+    m_replayTarget = 0;
     if (!m_runner->start(error)) {
         m_runner.reset();
         return false;
@@ -238,6 +260,7 @@ void RunController::onFrame()
         m_stepsPending = 0;
     }
     collect(request(ask));
+    maybeSwap();
     if (!m_runner)
         return;
     for (const auto &line : m_runner->takeConsole())
@@ -254,14 +277,17 @@ void RunController::onFrame()
     }
 }
 
-void RunController::collect(std::vector<ks::sim::TraceRow> rows)
+void RunController::collect(Batch batch)
 {
-    if (rows.empty())
+    if (batch.rows.empty())
         return;
+    if (m_runner && m_variableNames.size() < m_runner->variableNames().size())
+        m_variableNames = m_runner->variableNames();   // names only grow (a swap may add one)
     const size_t before = m_rows.size();
     const bool wasResyncing = resyncing();
     bool hit = false;
-    for (const auto &row : rows) {
+    for (size_t k = 0; k < batch.rows.size(); ++k) {
+        const auto &row = batch.rows[k];
         ++m_received;
         if (row.tick < m_rows.size()) {
             // A fresh worker replaying ticks already shown: it must produce the same rows.
@@ -274,6 +300,10 @@ void RunController::collect(std::vector<ks::sim::TraceRow> rows)
             continue;
         }
         m_rows.push_back(row);
+        if (k < batch.values.size()) {
+            m_rowVariables.resize(m_rows.size() - 1);
+            m_rowVariables.push_back(std::move(batch.values[k]));
+        }
         if (m_breakCheck && m_breakCheck(m_rows.size() > 1 ? &m_rows[m_rows.size() - 2] : nullptr,
                                          m_rows.back())) {
             hit = true;
@@ -297,11 +327,23 @@ void RunController::collect(std::vector<ks::sim::TraceRow> rows)
     emit breakHit(tick);
 }
 
-std::vector<ks::sim::TraceRow> RunController::request(uint32_t ticks)
+RunController::Batch RunController::request(uint32_t ticks)
 {
-    std::vector<ks::sim::TraceRow> out;
+    Batch out;
     if (!m_runner)
         return out;
+    auto take = [&](std::vector<ks::sim::TraceRow> rows, std::vector<ks::sim::RowVariables> &values) {
+        values.resize(rows.size());
+        out.rows.insert(out.rows.end(), rows.begin(), rows.end());
+        for (auto &v : values)
+            out.values.push_back(std::move(v));
+    };
+    // Never past a pending hot swap: the worker must stop at its tick (maybeSwap goes on).
+    if (m_nextSwap < m_swaps.size())
+        ticks = static_cast<uint32_t>(
+            std::min<uint64_t>(ticks, m_swaps[m_nextSwap].atTick > m_requested
+                                          ? m_swaps[m_nextSwap].atTick - m_requested : 0));
+    std::vector<ks::sim::RowVariables> values;
     for (;;) {
         // Inputs due before the next tick go first, as they did when they were logged.
         while (m_nextInput < m_inputs.size() && m_inputs[m_nextInput].tick <= m_requested) {
@@ -313,14 +355,48 @@ std::vector<ks::sim::TraceRow> RunController::request(uint32_t ticks)
         uint64_t chunk = ticks;
         if (m_nextInput < m_inputs.size())
             chunk = std::min<uint64_t>(chunk, m_inputs[m_nextInput].tick - m_requested);
-        auto rows = m_runner->advance(static_cast<uint32_t>(chunk));
-        out.insert(out.end(), rows.begin(), rows.end());
+        take(m_runner->advance(static_cast<uint32_t>(chunk), &values), values);
         m_requested += chunk;
         ticks -= static_cast<uint32_t>(chunk);
     }
-    auto rows = m_runner->poll();
-    out.insert(out.end(), rows.begin(), rows.end());
+    take(m_runner->poll(&values), values);
     return out;
+}
+
+void RunController::maybeSwap()
+{
+    if (!m_runner || m_nextSwap >= m_swaps.size() || m_runner->ended())
+        return;
+    const Swap &swap = m_swaps[m_nextSwap];
+    if (m_requested != swap.atTick || m_received != m_requested)
+        return;   // not there yet
+    // Nothing is pending, so the worker answers within a few milliseconds.
+    std::string report;
+    ks::sim::SwapResult result;
+    const bool ok = m_runner->swapController(swap.build, &report, &result);
+    ++m_nextSwap;
+    m_lastSwapReport = QString::fromStdString(report);
+    emit runEvent(ok ? tr("Edited controller runs from tick %1 (%2)").arg(swap.atTick).arg(m_lastSwapReport)
+                     : tr("Hot swap failed: %1").arg(m_lastSwapReport),
+                  !ok);
+    emit swapped(swap.atTick, m_lastSwapReport, ok);
+    if (m_replayTarget > m_requested)
+        collect(request(static_cast<uint32_t>(m_replayTarget - m_requested)));
+    maybeSwap();
+}
+
+void RunController::rebuildAndContinueFrom(const QString &sourcePath, uint32_t tick)
+{
+    if (m_phase == Phase::Building || m_swapWatcher->isRunning() || !m_baseBuild.ok || tick >= m_rows.size())
+        return;
+    if (m_phase == Phase::Running)
+        pause();
+    m_swapFromTick = tick;
+    emit runEvent(tr("Building the edited %1 to continue from tick %2 ...")
+                      .arg(QDir::toNativeSeparators(sourcePath)).arg(tick),
+                  false);
+    const std::string source = sourcePath.toStdString();
+    m_swapWatcher->setFuture(QtConcurrent::run([source] { return ks::sim::buildController(source); }));
 }
 
 void RunController::replayThrough(uint32_t tick)
@@ -332,13 +408,15 @@ void RunController::replayThrough(uint32_t tick)
         setPhase(Phase::Ended);
         return;
     }
-    // All commands go out at once; the rows come back over the next frames (resyncing()).
+    // All commands go out at once (up to a hot swap); the rows come back over the next frames.
+    m_replayTarget = uint64_t(tick) + 1;
     collect(request(tick + 1));
+    maybeSwap();
 }
 
 bool RunController::rewindTo(uint32_t tick, bool runOn)
 {
-    if (!m_build.ok || tick >= m_rows.size() || m_phase == Phase::Building)
+    if (!m_baseBuild.ok || tick >= m_rows.size() || m_phase == Phase::Building)
         return false;
     m_frame->stop();
     m_runner.reset();
@@ -361,7 +439,11 @@ void RunController::checkEnded()
     if (!m_runner || !m_runner->ended() || m_phase == Phase::Ended)
         return;
     const auto &outcome = m_runner->outcome();
-    collect(m_runner->poll());   // the last rows before the end
+    {
+        Batch last;   // the last rows before the end
+        last.rows = m_runner->poll(&last.values);
+        collect(std::move(last));
+    }
     for (const auto &line : m_runner->takeConsole())
         emit consoleLine(line.t_s, QString::fromStdString(line.text));
     const bool abnormal = outcome.end == ks::sim::RunEnd::AbnormalTermination ||

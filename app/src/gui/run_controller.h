@@ -76,6 +76,15 @@ public:
      * False when there is no such row or no build.
      */
     bool rewindTo(uint32_t tick, bool runOn);
+    /**
+     * Continue from here after an edit: compiles `sourcePath` off the GUI thread, then rewinds to
+     * `tick` with the code that ran there and hot-swaps the new build in for tick + 1 on (the
+     * worker carries the statics over by name). buildFinished() reports the compile; a failed
+     * build leaves the run where it is.
+     */
+    void rebuildAndContinueFrom(const QString &sourcePath, uint32_t tick);
+    /** What the last hot swap carried over ("swapped at tick 90; carried: state, ..."). */
+    const QString &lastSwapReport() const { return m_lastSwapReport; }
     /** True while a fresh worker replays ticks that are already in rows(). */
     bool resyncing() const { return m_runner && m_received < m_rows.size(); }
     /** Replayed ticks that differed from the recorded row (0 = the replay was deterministic). */
@@ -109,6 +118,8 @@ signals:
     void breakHit(uint32_t tick);
     /** rows() was cut back to `size` rows (a rewind); views showing later rows must drop them. */
     void rowsTruncated(size_t size);
+    /** The edited controller took over at tick `atTick` (report: what was carried over). */
+    void swapped(uint32_t atTick, const QString &report, bool ok);
     /** A fresh worker has caught up with rows() after a stop or a rewind. */
     void resynced();
 
@@ -117,12 +128,18 @@ private:
     bool startWorker(const ks::sim::WorldDef &world, const ks::sim::SimConfig &config);
     void onBuilt();
     void onFrame();
-    void collect(std::vector<ks::sim::TraceRow> rows);
+    /** Rows and their controller variables, as they come from the worker. */
+    struct Batch {
+        std::vector<ks::sim::TraceRow> rows;
+        std::vector<ks::sim::RowVariables> values;
+    };
+    void collect(Batch batch);
     void checkEnded();
     // ---- debugging ----
     bool launchWorker(std::string *error);
-    std::vector<ks::sim::TraceRow> request(uint32_t ticks);
+    Batch request(uint32_t ticks);
     void replayThrough(uint32_t tick);
+    void maybeSwap();
 
     Phase m_phase = Phase::Idle;
     double m_speed = 1.0;
@@ -154,6 +171,18 @@ private:
     uint64_t m_replayMismatches = 0;
     std::vector<std::string> m_variableNames;
     std::vector<std::vector<double>> m_rowVariables;
+    /** An edited controller that takes over at a tick (continue from here after an edit). */
+    struct Swap {
+        uint32_t atTick = 0;      ///< first tick the new controller runs
+        ks::sim::ControllerBuild build;
+    };
+    ks::sim::ControllerBuild m_baseBuild;   ///< the build every worker of this run starts with
+    std::vector<Swap> m_swaps;              ///< in tick order; replayed at their ticks
+    size_t m_nextSwap = 0;                  ///< next swap for the current worker
+    uint64_t m_replayTarget = 0;            ///< ticks a replay must reach (past the swaps)
+    QString m_lastSwapReport;
+    QFutureWatcher<ks::sim::ControllerBuild> *m_swapWatcher = nullptr;
+    uint32_t m_swapFromTick = 0;
 };
 
 } // namespace ks::app
