@@ -38,6 +38,7 @@ class ConsolePanel;
 class DebugController;
 class DeployPanel;   // ---- deploy ----
 class DiagnosticsPanel;
+class SourceDebugger;
 class StateListPanel;
 class TimelinePanel;
 class VariablesPanel;
@@ -134,6 +135,7 @@ public:
     VariablesPanel *variablesPanel() const { return m_variables; }
     WhyNotPanel *whyNotPanel() const { return m_whyNot; }
     TimelinePanel *timelinePanel() const { return m_timeline; }
+    SourceDebugger *sourceDebugger() const { return m_source; }
     /** Continues a stopped or paused run (F5 while stopped with nothing edited). */
     void debugContinue();
     /** Shows row `index` everywhere (world view, sensors, variables, why-not); pauses a running run. */
@@ -200,6 +202,7 @@ private:
     void refreshDebugMarks();
     bool debugShouldContinue() const;
     void connectChartDebugging();
+    bool debugStepSourceLine();
     // ---- deploy ----
     void createDeploy();
     void syncDeploySettings();
@@ -252,6 +255,7 @@ private:
     VariablesPanel *m_variables = nullptr;
     WhyNotPanel *m_whyNot = nullptr;
     TimelinePanel *m_timeline = nullptr;
+    SourceDebugger *m_source = nullptr;
     QTimer *m_debugRefresh = nullptr;
     int m_shownRow = -1;
     int32_t m_lastState = -1;

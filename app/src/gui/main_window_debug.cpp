@@ -10,6 +10,7 @@
 #include "gui/run_controller.h"
 #include "gui/sensor_panel.h"
 #include "gui/sim_view.h"
+#include "gui/source_debugger.h"
 #include "gui/timeline_widget.h"
 #include "gui/workspace.h"
 #include "gui/world_document.h"
@@ -32,6 +33,9 @@ namespace ks::app {
 void MainWindow::createDebugging()
 {
     m_debug = new DebugController(m_run, this);
+#ifdef KS_HAVE_GDB_SESSION
+    m_source = new SourceDebugger(m_run, this);
+#endif
     auto dock = [this](const QString &title, const char *name, QWidget *widget, Qt::DockWidgetArea area) {
         auto *d = new QDockWidget(title, this);
         d->setObjectName(QLatin1String(name));
@@ -153,6 +157,38 @@ void MainWindow::createDebugging()
             m_chart->selectElement(id);
         }
     });
+#ifdef KS_HAVE_GDB_SESSION
+    // Source-line breakpoints (gdb on the worker): the editor margin is the list.
+    connect(m_editor, &ks::editor::CodeEditor::breakpointToggled, this, [this] {
+        m_source->setBreakpoints(m_workspace->controllerPath(), m_editor->breakpoints());
+        m_run->setDebuggable(m_source->wanted());
+    });
+    connect(m_source, &SourceDebugger::attached, this, [this](double seconds) {
+        QStringList lines;
+        for (int line : m_source->placedLines())
+            lines << QString::number(line);
+        m_console->appendLine(tr("gdb attached in %1 s; source breakpoints at line(s) %2")
+                                  .arg(seconds, 0, 'f', 1).arg(lines.join(QStringLiteral(", "))),
+                              ConsolePanel::Kind::Event);
+    });
+    connect(m_source, &SourceDebugger::failed, this,
+            [this](const QString &message) { m_console->appendLine(message, ConsolePanel::Kind::Error); });
+    connect(m_source, &SourceDebugger::stopped, this, [this](const QString &file, int line, const QString &text) {
+        m_console->appendLine(tr("Stopped in the C code: %1").arg(text), ConsolePanel::Kind::Event);
+        statusBar()->showMessage(text, 8000);
+        if (QFileInfo(file).fileName() == QFileInfo(m_workspace->controllerPath()).fileName()) {
+            m_tabs->setCurrentWidget(m_editor);
+            m_editor->setExecutionLine(line);
+            m_editor->goToLine(line);
+        }
+        m_variables->setValues(m_source->variables());
+        if (auto *d = qobject_cast<QDockWidget *>(m_variables->parentWidget())) {
+            d->show();
+            d->raise();
+        }
+    });
+    connect(m_source, &SourceDebugger::resumed, this, [this] { m_editor->setExecutionLine(0); });
+#endif
     // The timeline and the state list follow a running run a few times a second (cheap redraws).
     m_debugRefresh = new QTimer(this);
     m_debugRefresh->setInterval(200);
@@ -277,8 +313,25 @@ bool MainWindow::debugShouldContinue() const
     return m_run->phase() == RunController::Phase::Paused && m_workspace->isOpen();
 }
 
+bool MainWindow::debugStepSourceLine()
+{
+#ifdef KS_HAVE_GDB_SESSION
+    if (m_source && m_source->stoppedInSource()) {
+        m_source->stepOver();
+        return true;
+    }
+#endif
+    return false;
+}
+
 void MainWindow::debugContinue()
 {
+#ifdef KS_HAVE_GDB_SESSION
+    if (m_source && m_source->stoppedInSource()) {
+        m_source->continueRun();
+        return;
+    }
+#endif
     if (m_run->phase() != RunController::Phase::Paused)
         return;
     const bool edited = m_debug->isChartRun() ? m_chartModified : m_editor->isModified();
@@ -348,12 +401,19 @@ void MainWindow::toggleBreakpointAtCursor()
         return;
     }
     m_editor->toggleBreakpoint(line);
-    if (m_editor->breakpoints().contains(line))
-        m_console->appendLine(tr("Line %1: source-line breakpoints stop the controller under gdb; until that is "
-                                 "wired, put the cursor on a `case STATE:` line (F9 breaks on entering the state) "
-                                 "or add a condition in the Breakpoints dock.")
+    if (!m_editor->breakpoints().contains(line))
+        return;
+    if (!m_source)
+        m_console->appendLine(tr("Line %1: the breakpoint is kept in the margin, but this build of Kobuki Studio "
+                                 "has no gdb support to stop at C lines; use a `case STATE:` line or a condition.")
                                   .arg(line),
                               ConsolePanel::Kind::Event);
+#ifdef KS_HAVE_GDB_SESSION
+    else if (m_run->phase() != RunController::Phase::Idle && !m_source->isAttached())
+        m_console->appendLine(tr("Line %1: source breakpoints take effect from the next Build & Run (F5), which "
+                                 "starts the controller under gdb.").arg(line),
+                              ConsolePanel::Kind::Event);
+#endif
 }
 
 void MainWindow::refreshDebugMarks()

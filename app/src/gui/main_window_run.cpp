@@ -174,7 +174,12 @@ void MainWindow::togglePause()
         m_run->resume();
 }
 
-void MainWindow::stepTick() { m_run->step(); }
+void MainWindow::stepTick()
+{
+    if (debugStepSourceLine())   // stopped at a source line: F10 steps over one line
+        return;
+    m_run->step();
+}
 
 void MainWindow::resetRun()
 {

@@ -127,6 +127,7 @@ bool RunController::startWorker(const ks::sim::WorldDef &world, const ks::sim::S
     m_spec.worldPath = worldPath.toStdString();
     m_spec.config = config;
     m_spec.duration_s = kRunLength_s;
+    m_spec.debuggable = m_debuggable;
     std::string startError;
     if (!launchWorker(&startError)) {
         emit runEvent(tr("Could not start the simulation worker: %1")
@@ -155,6 +156,7 @@ bool RunController::launchWorker(std::string *error)
     }
     m_lastFrame_s = m_clock.elapsed() / 1000.0;
     m_frame->start();
+    emit workerStarted(m_runner->workerPid());
     return true;
 }
 
@@ -243,7 +245,10 @@ void RunController::onFrame()
     const double dt = std::min(now - m_lastFrame_s, kMaxFrameGap_s);
     m_lastFrame_s = now;
     uint32_t ask = 0;
-    if (m_phase == Phase::Running) {
+    if (m_hold) {
+        // nothing asked (a debugger is attaching); paced time does not pile up meanwhile
+        m_tickDebt = 0;
+    } else if (m_phase == Phase::Running) {
         const double period = ks::sim::controlPeriod(m_config.profile);
         if (m_speed > 0) {
             m_tickDebt += dt * m_speed / period;

@@ -83,6 +83,10 @@ public:
      * build leaves the run where it is.
      */
     void rebuildAndContinueFrom(const QString &sourcePath, uint32_t tick);
+    /** Workers of later runs start debuggable (gdb may attach; no CPU watchdog), for source breakpoints. */
+    void setDebuggable(bool on) { m_debuggable = on; }
+    /** While held, no ticks are asked of the worker (e.g. until gdb is attached). */
+    void setHold(bool hold) { m_hold = hold; }
     /** What the last hot swap carried over ("swapped at tick 90; carried: state, ..."). */
     const QString &lastSwapReport() const { return m_lastSwapReport; }
     /** True while a fresh worker replays ticks that are already in rows(). */
@@ -118,6 +122,8 @@ signals:
     void breakHit(uint32_t tick);
     /** rows() was cut back to `size` rows (a rewind); views showing later rows must drop them. */
     void rowsTruncated(size_t size);
+    /** A worker process started (a run, a resync or a rewind); `pid` for a debugger to attach. */
+    void workerStarted(int pid);
     /** The edited controller took over at tick `atTick` (report: what was carried over). */
     void swapped(uint32_t atTick, const QString &report, bool ok);
     /** A fresh worker has caught up with rows() after a stop or a rewind. */
@@ -183,6 +189,8 @@ private:
     QString m_lastSwapReport;
     QFutureWatcher<ks::sim::ControllerBuild> *m_swapWatcher = nullptr;
     uint32_t m_swapFromTick = 0;
+    bool m_debuggable = false;
+    bool m_hold = false;
 };
 
 } // namespace ks::app

@@ -325,7 +325,7 @@ void ChartEditor::buildUi()
     split->addWidget(right);
     split->setStretchFactor(1, 3);
     split->setStretchFactor(2, 2);
-    split->setSizes({110, 760, 460});
+    split->setSizes({100, 900, 340});   // the diagram gets the room (the active state is shown there while debugging)
     right->setSizes({300, 400});
     connect(m_codeView, &QPlainTextEdit::cursorPositionChanged, this, [this] {
         if (!m_refreshing && m_codeView->hasFocus())
