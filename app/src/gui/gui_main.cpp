@@ -105,8 +105,11 @@ int runGui(int argc, char **argv)
     const QCommandLineOption breakOpt(QStringLiteral("break"),
                                       QApplication::translate("main", "Add a condition breakpoint; --screenshot is then taken when the run stops there."),
                                       "EXPR");
+    const QCommandLineOption scrubBack(QStringLiteral("scrub-back"),
+                                       QApplication::translate("main", "With --break: after the stop, scrub the timeline back S seconds."),
+                                       "S");
     for (const auto &o : {open, newWs, world, run, play, speed, follow, zoom, profile, probe, probeAt, shot, editWorld, quitAfter, firstFrame,
-                          fps, fresh, chartOpt, breakOpt})
+                          fps, fresh, chartOpt, breakOpt, scrubBack})
         parser.addOption(o);
     parser.process(app);
 
@@ -174,9 +177,20 @@ int runGui(int argc, char **argv)
     if (!shotPath.isEmpty() && !parser.isSet(run))
         QTimer::singleShot(static_cast<int>(parser.value(probeAt).toDouble() * 1000), &window, grabWindow);
     RunController *runner = window.runController();
-    if (parser.isSet(breakOpt) && !shotPath.isEmpty())
+    if (parser.isSet(breakOpt) && !shotPath.isEmpty()) {
+        const double back_s = parser.value(scrubBack).toDouble();
         QObject::connect(window.debugController(), &DebugController::stopped, &window,
-                         [&window, grabWindow] { QTimer::singleShot(800, &window, grabWindow); });
+                         [&window, grabWindow, back_s](uint32_t tick) {
+                             if (back_s > 0) {
+                                 const auto &rows = window.runController()->rows();
+                                 size_t i = tick;
+                                 while (i > 0 && rows[i].t_s > rows[tick].t_s - back_s)
+                                     --i;
+                                 window.scrubTo(int(i));
+                             }
+                             QTimer::singleShot(800, &window, grabWindow);
+                         });
+    }
     QObject::connect(runner, &RunController::buildFinished, &window, [&window, grabWindow](bool ok) {
         if (!ok)
             QTimer::singleShot(500, &window, grabWindow);

@@ -244,6 +244,11 @@ void MainWindow::onDebugBuildFinished(bool ok)
     m_timeline->timeline()->setStateNames(m_debug->stateNames());
     m_lastState = -1;
     refreshDebugMarks();
+    if (chart) {
+        // The diagram gets the room while the chart runs ("Panels" brings the properties back).
+        m_chart->setCompact(true);
+        QTimer::singleShot(0, m_chart, [this] { m_chart->zoomToFit(); });
+    }
 }
 
 void MainWindow::onDebugRowsAppended()

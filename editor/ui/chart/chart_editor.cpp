@@ -269,6 +269,11 @@ void ChartEditor::buildUi()
     bar->addSeparator();
     action(tr("Check C"), QKeySequence(Qt::CTRL | Qt::Key_B), [this] { checkCompiles(); })
         ->setToolTip(tr("Compile the generated C and mark guards and actions with errors"));
+    m_panelsAction = bar->addAction(tr("Panels"));
+    m_panelsAction->setCheckable(true);
+    m_panelsAction->setChecked(true);
+    m_panelsAction->setToolTip(tr("Show the palette, the properties and the generated C beside the diagram"));
+    connect(m_panelsAction, &QAction::toggled, this, [this](bool on) { setCompact(!on); });
 
     auto *split = new QSplitter(Qt::Horizontal, this);
     top->addWidget(split, 1);
@@ -283,6 +288,7 @@ void ChartEditor::buildUi()
     }
     palette->setMaximumWidth(130);
     split->addWidget(palette);
+    m_palette = palette;
 
     auto *centre = new QSplitter(Qt::Vertical, split);
     m_view = new ChartView(m_scene, centre);
@@ -323,6 +329,7 @@ void ChartEditor::buildUi()
     m_codeView->setFont(QFont(QStringLiteral("monospace"), 9));
     right->addWidget(m_codeView);
     split->addWidget(right);
+    m_side = right;
     split->setStretchFactor(1, 3);
     split->setStretchFactor(2, 2);
     split->setSizes({100, 900, 340});   // the diagram gets the room (the active state is shown there while debugging)
@@ -524,6 +531,17 @@ void ChartEditor::setActiveState(const QString &id)
 {
     m_scene->setActiveState(id);
 }
+
+void ChartEditor::setCompact(bool compact)
+{
+    if (m_panelsAction->isChecked() == compact)
+        m_panelsAction->setChecked(!compact);   // comes back here through toggled
+    m_palette->setVisible(!compact);
+    m_side->setVisible(!compact);
+    m_diagList->setVisible(!compact);
+}
+
+bool ChartEditor::isCompact() const { return m_side->isHidden(); }
 
 QString ChartEditor::activeState() const { return m_scene->activeState(); }
 QString ChartEditor::flashedTransition() const { return m_scene->flashedTransition(); }

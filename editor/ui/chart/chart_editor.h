@@ -14,6 +14,7 @@ class QPlainTextEdit;
 class QStackedWidget;
 class QTableWidget;
 class QSpinBox;
+class QAction;
 class QActionGroup;
 class QTimer;
 
@@ -62,6 +63,9 @@ public slots:
      * highlight stays while the run is stopped when duration_ms is 0.
      */
     void flashTransition(const QString &id, int duration_ms = 700);
+    /** Diagram only (palette, properties and generated C hidden), e.g. while debugging; "Panels" toggles. */
+    void setCompact(bool compact);
+    bool isCompact() const;
     /** States and transitions with a debugger breakpoint (drawn with a marker dot). */
     void setBreakpointMarks(const QSet<QString> &ids);
     /** Selects one element (e.g. from a click in the C code). */
@@ -112,6 +116,9 @@ private:
     QTableWidget *m_vars = nullptr;
     bool m_refreshing = false;
     QTimer *m_flashTimer = nullptr;
+    QWidget *m_palette = nullptr;
+    QWidget *m_side = nullptr;
+    QAction *m_panelsAction = nullptr;
     codegen::GeneratedCode m_code;
     ChartDiagnostics m_diagnostics, m_compileDiagnostics;
 };

@@ -27,7 +27,7 @@ class NodeItem : public QGraphicsItem {
 public:
     QString id, title, body;
     NodeKind kind = NodeKind::State;
-    bool composite = false, selected = false, active = false, breakpoint = false;
+    bool composite = false, selected = false, active = false, activeLeaf = false, breakpoint = false;
     int mark = 0; // 0 none, 1 warning, 2 error
     QRectF rect;
 
@@ -46,7 +46,7 @@ public:
     {
         p->setRenderHint(QPainter::Antialiasing);
         QColor border = mark == 2 ? kError : mark == 1 ? kWarning : kInk;
-        QPen pen(selected ? kSelect : border, selected || mark ? 2.5 : 1.4);
+        QPen pen(selected ? kSelect : activeLeaf ? kActive : border, selected || mark ? 2.5 : activeLeaf ? 3.5 : 1.4);
         if (kind == NodeKind::Initial) {
             p->setPen(Qt::NoPen);
             p->setBrush(selected ? kSelect : kInk);
@@ -66,7 +66,10 @@ public:
             return;
         }
         p->setPen(pen);
-        p->setBrush(active ? QColor(215, 245, 220) : composite ? QColor(246, 248, 252) : QColor(255, 255, 250));
+        p->setBrush(activeLeaf ? QColor(165, 225, 175)
+                    : active   ? QColor(225, 246, 229)
+                    : composite ? QColor(246, 248, 252)
+                                : QColor(255, 255, 250));
         p->drawRoundedRect(rect, 10, 10);
         QFont f = p->font();
         f.setBold(true);
@@ -311,6 +314,7 @@ void ChartScene::rebuild()
         it->body = body.join(QLatin1Char('\n'));
         it->selected = m_selection.contains(n.id);
         it->active = n.id == m_active || (!m_active.isEmpty() && c.ancestors(m_active).contains(n.id));
+        it->activeLeaf = n.id == m_active;
         it->mark = m_marks.contains(n.id) ? (m_markIsError.value(n.id) ? 2 : 1) : 0;
         it->breakpoint = m_breakMarks.contains(n.id);
         it->setZValue(c.ancestors(n.id).size() * 2 + (n.kind == NodeKind::State ? 0 : 1));
