@@ -137,6 +137,8 @@ void MainWindow::createDebugging()
             m_editor->setExecutionLine(0);
             m_shownRow = -1;
             m_timeline->timeline()->setCursorRow(-1);
+        } else if (phase == RunController::Phase::Ended && m_chart) {
+            m_chart->setCompact(false);   // editing again: palette and properties come back
         } else if (phase == RunController::Phase::Paused && !m_run->rows().empty()) {
             showDebugRow(m_shownRow >= 0 ? size_t(m_shownRow) : m_run->rows().size() - 1);
         }

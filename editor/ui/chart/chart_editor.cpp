@@ -269,7 +269,8 @@ void ChartEditor::buildUi()
     bar->addSeparator();
     action(tr("Check C"), QKeySequence(Qt::CTRL | Qt::Key_B), [this] { checkCompiles(); })
         ->setToolTip(tr("Compile the generated C and mark guards and actions with errors"));
-    m_panelsAction = bar->addAction(tr("Panels"));
+    m_panelsAction = new QAction(tr("Panels"), this);
+    bar->insertAction(bar->actions().value(0), m_panelsAction);   // first: it must not drop into the overflow
     m_panelsAction->setCheckable(true);
     m_panelsAction->setChecked(true);
     m_panelsAction->setToolTip(tr("Show the palette, the properties and the generated C beside the diagram"));
