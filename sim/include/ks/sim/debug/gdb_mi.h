@@ -18,18 +18,26 @@ namespace ks::sim::debug {
 
 // ---- MI output parser --------------------------------------------------------------------
 
+struct MiField;
+
 /** An MI value: a c-string, a tuple {a=..,b=..} or a list [..] (of values or of results). */
 struct MiValue {
     enum class Kind { String, Tuple, List };
     Kind kind = Kind::String;
     std::string text;                                           ///< String: unescaped
-    std::vector<std::pair<std::string, MiValue>> fields;        ///< Tuple, or List of results (name=value)
+    std::vector<MiField> fields;                                ///< Tuple, or List of results (name=value)
     std::vector<MiValue> items;                                 ///< List of values
 
     /** Tuple field (or result in a list) by name; nullptr when absent. */
     const MiValue *get(std::string_view name) const;
     /** String value of field `name`, or `fallback`. */
     std::string str(std::string_view name, std::string fallback = {}) const;
+};
+
+/** One `name=value` result of a tuple or list. */
+struct MiField {
+    std::string name;
+    MiValue value;
 };
 
 /** One line of MI output. */
@@ -139,8 +147,14 @@ public:
     /** Value of any C expression in frame `level` (e.g. a static: "state", "angleAtManeuverStart"). */
     std::optional<GdbVariable> evaluate(const std::string &expression, int level = 0,
                                         std::string *error = nullptr);
-    /** The controller's statics and globals in the current frame's file (names from gdb). */
-    std::vector<GdbVariable> statics();
+    /**
+     * The controller's statics `names` (e.g. InteractiveRun::variableNames() plus "state"), each
+     * evaluated in the innermost frame, else as a function-static of KobukiNavigationStatechart
+     * (`KobukiNavigationStatechart::state`), so both file-scope and function statics read from
+     * any frame. Names gdb cannot evaluate are left out. (Asking gdb for every variable of the
+     * process would scan the whole worker's debug information: seconds.)
+     */
+    std::vector<GdbVariable> statics(const std::vector<std::string> &names);
 
     /** Everything gdb printed on its console streams (for a debugger console pane). */
     std::vector<std::string> takeConsole();
