@@ -10,6 +10,7 @@
 #include "gui/run_controller.h"
 #include "gui/sensor_panel.h"
 #include "gui/sim_view.h"
+#include "gui/source_debugger.h"
 #include "gui/timeline_widget.h"
 #include "gui/workspace.h"
 #include "gui/world_document.h"
@@ -32,6 +33,9 @@ namespace ks::app {
 void MainWindow::createDebugging()
 {
     m_debug = new DebugController(m_run, this);
+#ifdef KS_HAVE_GDB_SESSION
+    m_source = new SourceDebugger(m_run, this);
+#endif
     auto dock = [this](const QString &title, const char *name, QWidget *widget, Qt::DockWidgetArea area) {
         auto *d = new QDockWidget(title, this);
         d->setObjectName(QLatin1String(name));
@@ -133,6 +137,8 @@ void MainWindow::createDebugging()
             m_editor->setExecutionLine(0);
             m_shownRow = -1;
             m_timeline->timeline()->setCursorRow(-1);
+        } else if (phase == RunController::Phase::Ended && m_chart) {
+            m_chart->setCompact(false);   // editing again: palette and properties come back
         } else if (phase == RunController::Phase::Paused && !m_run->rows().empty()) {
             showDebugRow(m_shownRow >= 0 ? size_t(m_shownRow) : m_run->rows().size() - 1);
         }
@@ -153,6 +159,38 @@ void MainWindow::createDebugging()
             m_chart->selectElement(id);
         }
     });
+#ifdef KS_HAVE_GDB_SESSION
+    // Source-line breakpoints (gdb on the worker): the editor margin is the list.
+    connect(m_editor, &ks::editor::CodeEditor::breakpointToggled, this, [this] {
+        m_source->setBreakpoints(m_workspace->controllerPath(), m_editor->breakpoints());
+        m_run->setDebuggable(m_source->wanted());
+    });
+    connect(m_source, &SourceDebugger::attached, this, [this](double seconds) {
+        QStringList lines;
+        for (int line : m_source->placedLines())
+            lines << QString::number(line);
+        m_console->appendLine(tr("gdb attached in %1 s; source breakpoints at line(s) %2")
+                                  .arg(seconds, 0, 'f', 1).arg(lines.join(QStringLiteral(", "))),
+                              ConsolePanel::Kind::Event);
+    });
+    connect(m_source, &SourceDebugger::failed, this,
+            [this](const QString &message) { m_console->appendLine(message, ConsolePanel::Kind::Error); });
+    connect(m_source, &SourceDebugger::stopped, this, [this](const QString &file, int line, const QString &text) {
+        m_console->appendLine(tr("Stopped in the C code: %1").arg(text), ConsolePanel::Kind::Event);
+        statusBar()->showMessage(text, 8000);
+        if (QFileInfo(file).fileName() == QFileInfo(m_workspace->controllerPath()).fileName()) {
+            m_tabs->setCurrentWidget(m_editor);
+            m_editor->setExecutionLine(line);
+            m_editor->goToLine(line);
+        }
+        m_variables->setValues(m_source->variables());
+        if (auto *d = qobject_cast<QDockWidget *>(m_variables->parentWidget())) {
+            d->show();
+            d->raise();
+        }
+    });
+    connect(m_source, &SourceDebugger::resumed, this, [this] { m_editor->setExecutionLine(0); });
+#endif
     // The timeline and the state list follow a running run a few times a second (cheap redraws).
     m_debugRefresh = new QTimer(this);
     m_debugRefresh->setInterval(200);
@@ -196,7 +234,7 @@ void MainWindow::onDebugBuildFinished(bool ok)
         if (QFileInfo(generated).absoluteFilePath() == QFileInfo(source).absoluteFilePath())
             chart = m_chart->document()->chart();
     }
-    m_debug->setProgram(source, chart);
+    m_debug->setProgram(source, chart, QString::fromStdString(build.modulePath));
     ks::sim::MonitorContext context;
     context.world = &m_worldDoc->world();
     context.goal = m_worldDoc->world().goal;
@@ -208,6 +246,11 @@ void MainWindow::onDebugBuildFinished(bool ok)
     m_timeline->timeline()->setStateNames(m_debug->stateNames());
     m_lastState = -1;
     refreshDebugMarks();
+    if (chart) {
+        // The diagram gets the room while the chart runs ("Panels" brings the properties back).
+        m_chart->setCompact(true);
+        QTimer::singleShot(0, m_chart, [this] { m_chart->zoomToFit(); });
+    }
 }
 
 void MainWindow::onDebugRowsAppended()
@@ -273,14 +316,33 @@ void MainWindow::scrubTo(int index)
 
 bool MainWindow::debugShouldContinue() const
 {
-    return m_run->phase() == RunController::Phase::Paused && !m_editor->isModified() && !m_chartModified;
+    // While stopped, F5 continues; an edit made while stopped is swapped in (continue from here).
+    return m_run->phase() == RunController::Phase::Paused && m_workspace->isOpen();
+}
+
+bool MainWindow::debugStepSourceLine()
+{
+#ifdef KS_HAVE_GDB_SESSION
+    if (m_source && m_source->stoppedInSource()) {
+        m_source->stepOver();
+        return true;
+    }
+#endif
+    return false;
 }
 
 void MainWindow::debugContinue()
 {
+#ifdef KS_HAVE_GDB_SESSION
+    if (m_source && m_source->stoppedInSource()) {
+        m_source->continueRun();
+        return;
+    }
+#endif
     if (m_run->phase() != RunController::Phase::Paused)
         return;
-    if (m_shownRow >= 0 && size_t(m_shownRow) + 1 < m_run->rows().size()) {
+    const bool edited = m_debug->isChartRun() ? m_chartModified : m_editor->isModified();
+    if (edited || (m_shownRow >= 0 && size_t(m_shownRow) + 1 < m_run->rows().size())) {
         // Scrubbed back: the run goes on from the tick shown.
         continueFromHere();
         return;
@@ -297,13 +359,24 @@ bool MainWindow::continueFromHere()
         return false;
     }
     const size_t index = m_shownRow >= 0 ? size_t(m_shownRow) : rows.size() - 1;
-    if (m_editor->isModified() || m_chartModified)
-        m_console->appendLine(tr("Continuing with the controller that was running: applying edits in a "
-                                 "running simulation (hot swap) comes with the isolated worker's swap."),
-                              ConsolePanel::Kind::Event);
     const uint32_t tick = rows[index].tick;
+    const bool chartEdited = m_debug->isChartRun() && m_chartModified;
+    const bool codeEdited = !m_debug->isChartRun() && m_editor->isModified();
     m_shownRow = -1;
-    return m_run->rewindTo(tick, true);
+    if (!chartEdited && !codeEdited)
+        return m_run->rewindTo(tick, true);
+    // Edited: rebuild, replay the old code to the tick, then the new code takes over (hot swap).
+    QString source;
+    if (chartEdited) {
+        source = generateChartC();
+    } else if (save()) {
+        source = m_workspace->controllerPath();
+    }
+    if (source.isEmpty())
+        return false;
+    m_editor->setMarkers({});
+    m_run->rebuildAndContinueFrom(source, tick);
+    return true;
 }
 
 void MainWindow::toggleBreakpointAtCursor()
@@ -335,12 +408,19 @@ void MainWindow::toggleBreakpointAtCursor()
         return;
     }
     m_editor->toggleBreakpoint(line);
-    if (m_editor->breakpoints().contains(line))
-        m_console->appendLine(tr("Line %1: source-line breakpoints stop the controller under gdb; until that is "
-                                 "wired, put the cursor on a `case STATE:` line (F9 breaks on entering the state) "
-                                 "or add a condition in the Breakpoints dock.")
+    if (!m_editor->breakpoints().contains(line))
+        return;
+    if (!m_source)
+        m_console->appendLine(tr("Line %1: the breakpoint is kept in the margin, but this build of Kobuki Studio "
+                                 "has no gdb support to stop at C lines; use a `case STATE:` line or a condition.")
                                   .arg(line),
                               ConsolePanel::Kind::Event);
+#ifdef KS_HAVE_GDB_SESSION
+    else if (m_run->phase() != RunController::Phase::Idle && !m_source->isAttached())
+        m_console->appendLine(tr("Line %1: source breakpoints take effect from the next Build & Run (F5), which "
+                                 "starts the controller under gdb.").arg(line),
+                              ConsolePanel::Kind::Event);
+#endif
 }
 
 void MainWindow::refreshDebugMarks()
