@@ -11,6 +11,7 @@
 #include "gui/main_window.h"
 #include "gui/run_controller.h"
 #include "gui/sim_view.h"
+#include "gui/source_debugger.h"
 #include "gui/timeline_widget.h"
 #include "gui/world_document.h"
 
@@ -372,4 +373,43 @@ TEST(Debugger, AfterEditingAGuardContinueFromHereKeepsThePastAndRunsTheNewCode)
     EXPECT_NE(f.console().find("Edited controller runs from tick " + std::to_string(original[back].tick + 1)),
               std::string::npos)
         << "the console does not say from which tick the edited chart runs: " << f.console();
+}
+
+// A source-line breakpoint in hand-written C: gdb on the worker stops at the line; the editor
+// shows it, the variables table has the controller's state; Step over and Continue go on.
+TEST(Debugger, ASourceLineBreakpointStopsTheControllerUnderGdbAtThatLine)
+{
+    DebugFixture f(false);
+    ks::editor::CodeEditor *editor = f.window->editor();
+    int line = 0;
+    for (int i = 0; i + 1 < editor->lines() && !line; ++i)
+        if (editor->text(i).trimmed() == "case DRIVE:")
+            line = i + 2;   // the first statement of DRIVE
+    ASSERT_GT(line, 0) << "the template has no `case DRIVE:`";
+    editor->toggleBreakpoint(line);
+    SourceDebugger *gdb = f.window->sourceDebugger();
+    ASSERT_NE(gdb, nullptr) << "this build has no gdb support";
+    ASSERT_TRUE(gdb->wanted());
+    f.window->buildAndRun();
+    ASSERT_TRUE(waitFor([&] { return gdb->isAttached(); }, 60000)) << "gdb did not attach; console: " << f.console();
+    ks::app::test::clickPlay(f.window->simView());
+    ASSERT_TRUE(waitFor([&] { return gdb->stoppedInSource(); }, 60000))
+        << "the controller never stopped at line " << line << "; console: " << f.console();
+    EXPECT_EQ(gdb->stopLine(), line) << "stopped at another line";
+    EXPECT_EQ(editor->executionLine(), line) << "the editor does not mark the stopped line";
+    EXPECT_EQ(f.run()->phase(), RunController::Phase::Paused) << "the run did not pause at the source breakpoint";
+    EXPECT_TRUE(f.window->variablesPanel()->value("static state").contains("DRIVE"))
+        << "the variables table does not show state = DRIVE: "
+        << f.window->variablesPanel()->value("static state").toStdString();
+    const size_t rows = f.run()->rows().size();
+
+    f.window->stepTick();   // F10 at a line: step over it
+    ASSERT_TRUE(waitFor([&] { return gdb->stoppedInSource(); }, 30000)) << "Step over did not stop again";
+    EXPECT_GT(gdb->stopLine(), line) << "Step over did not move past line " << line;
+
+    f.window->debugContinue();   // F5: on to the next tick's stop at the same line
+    ASSERT_TRUE(waitFor([&] { return gdb->stoppedInSource() && f.run()->rows().size() > rows; }, 30000))
+        << "Continue did not run to the next tick's stop";
+    EXPECT_EQ(gdb->stopLine(), line);
+    EXPECT_TRUE(f.console().find("gdb attached") != std::string::npos) << "the console does not report gdb";
 }

@@ -50,6 +50,15 @@ RunController::~RunController()
 {
     m_buildWatcher->waitForFinished();
     m_swapWatcher->waitForFinished();
+    endWorker();
+}
+
+void RunController::endWorker()
+{
+    if (!m_runner)
+        return;
+    emit workerEnding();   // a debugger detaches first: a traced, stopped worker cannot be reaped
+    m_runner.reset();
 }
 
 void RunController::setFramePeriod(int ms) { m_frame->setInterval(ms); }
@@ -73,7 +82,12 @@ void RunController::buildAndRun(const QString &sourcePath, const ks::sim::WorldD
     setPhase(Phase::Building);
     emit runEvent(tr("Building %1 ...").arg(QDir::toNativeSeparators(sourcePath)), false);
     const std::string source = sourcePath.toStdString();
-    m_buildWatcher->setFuture(QtConcurrent::run([source] { return ks::sim::buildController(source); }));
+    // Under gdb (source breakpoints) unoptimised, so each line has its own code and locals read.
+    ks::sim::BuildOptions options;
+    if (m_debuggable)
+        options.extraFlags = {"-O0"};
+    m_buildWatcher->setFuture(
+        QtConcurrent::run([source, options] { return ks::sim::buildController(source, options); }));
 }
 
 void RunController::onBuilt()
@@ -98,7 +112,7 @@ void RunController::onBuilt()
 
 bool RunController::startWorker(const ks::sim::WorldDef &world, const ks::sim::SimConfig &config)
 {
-    m_runner.reset();
+    endWorker();
     m_rows.clear();
     m_rowVariables.clear();
     m_variableNames.clear();
@@ -144,6 +158,7 @@ bool RunController::startWorker(const ks::sim::WorldDef &world, const ks::sim::S
 
 bool RunController::launchWorker(std::string *error)
 {
+    endWorker();
     m_runner = std::make_unique<ks::sim::InteractiveRun>(m_baseBuild, m_spec);
     m_requested = 0;
     m_received = 0;
@@ -151,7 +166,7 @@ bool RunController::launchWorker(std::string *error)
     m_nextSwap = 0;
     m_replayTarget = 0;
     if (!m_runner->start(error)) {
-        m_runner.reset();
+        endWorker();
         return false;
     }
     m_lastFrame_s = m_clock.elapsed() / 1000.0;
@@ -174,7 +189,7 @@ void RunController::reset(const ks::sim::WorldDef &world, const ks::sim::SimConf
 void RunController::stop()
 {
     m_frame->stop();
-    m_runner.reset();
+    endWorker();
     if (m_phase == Phase::Running || m_phase == Phase::Paused)
         setPhase(Phase::Ended);
 }
@@ -401,7 +416,11 @@ void RunController::rebuildAndContinueFrom(const QString &sourcePath, uint32_t t
                       .arg(QDir::toNativeSeparators(sourcePath)).arg(tick),
                   false);
     const std::string source = sourcePath.toStdString();
-    m_swapWatcher->setFuture(QtConcurrent::run([source] { return ks::sim::buildController(source); }));
+    ks::sim::BuildOptions options;
+    if (m_debuggable)
+        options.extraFlags = {"-O0"};
+    m_swapWatcher->setFuture(
+        QtConcurrent::run([source, options] { return ks::sim::buildController(source, options); }));
 }
 
 void RunController::replayThrough(uint32_t tick)
@@ -424,7 +443,7 @@ bool RunController::rewindTo(uint32_t tick, bool runOn)
     if (!m_baseBuild.ok || tick >= m_rows.size() || m_phase == Phase::Building)
         return false;
     m_frame->stop();
-    m_runner.reset();
+    endWorker();
     m_rows.resize(tick + 1);
     if (m_rowVariables.size() > m_rows.size())
         m_rowVariables.resize(m_rows.size());

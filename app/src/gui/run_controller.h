@@ -124,6 +124,8 @@ signals:
     void rowsTruncated(size_t size);
     /** A worker process started (a run, a resync or a rewind); `pid` for a debugger to attach. */
     void workerStarted(int pid);
+    /** The current worker is about to be ended (a debugger attached to it must let go now). */
+    void workerEnding();
     /** The edited controller took over at tick `atTick` (report: what was carried over). */
     void swapped(uint32_t atTick, const QString &report, bool ok);
     /** A fresh worker has caught up with rows() after a stop or a rewind. */
@@ -143,6 +145,7 @@ private:
     void checkEnded();
     // ---- debugging ----
     bool launchWorker(std::string *error);
+    void endWorker();
     Batch request(uint32_t ticks);
     void replayThrough(uint32_t tick);
     void maybeSwap();

@@ -27,19 +27,26 @@ bool samePath(const QString &a, const QString &b)
 } // namespace
 
 SourceDebugger::SourceDebugger(RunController *run, QObject *parent)
-    : QObject(parent), m_run(run), m_attach(new QFutureWatcher<std::shared_ptr<GdbSession>>(this)),
+    : QObject(parent), m_run(run), m_attach(new QFutureWatcher<GdbSession *>(this)),
       m_poll(new QTimer(this))
 {
     m_poll->setInterval(30);
     connect(m_poll, &QTimer::timeout, this, &SourceDebugger::onPoll);
-    connect(m_attach, &QFutureWatcher<std::shared_ptr<GdbSession>>::finished, this, &SourceDebugger::onAttached);
+    connect(m_attach, &QFutureWatcher<GdbSession *>::finished, this, &SourceDebugger::onAttached);
     connect(m_run, &RunController::workerStarted, this, &SourceDebugger::onWorkerStarted);
+    connect(m_run, &RunController::workerEnding, this, [this] {
+        m_session.reset();   // detaches: the worker runs on and can be ended
+        m_numbers.clear();
+        m_stopped = false;
+    });
     connect(m_run, &RunController::rowsCleared, this, [this] { m_stopped = false; });
 }
 
 SourceDebugger::~SourceDebugger()
 {
     m_attach->waitForFinished();
+    if (!m_resultTaken && m_attach->future().resultCount() > 0)
+        delete m_attach->result();
 }
 
 void SourceDebugger::setBreakpoints(const QString &file, const QSet<int> &lines)
@@ -75,9 +82,10 @@ void SourceDebugger::onWorkerStarted(int pid)
         m_pendingPid = pid;   // attach to it once the current attach is done
         return;
     }
+    m_resultTaken = false;
     m_attach->setFuture(QtConcurrent::run([pid] {
         std::string why;
-        std::shared_ptr<GdbSession> session(GdbSession::attach(pid, {}, &why).release());
+        GdbSession *session = GdbSession::attach(pid, {}, &why).release();
         if (!session)
             std::fprintf(stderr, "kobuki-studio: gdb: %s\n", why.c_str());
         return session;
@@ -86,7 +94,8 @@ void SourceDebugger::onWorkerStarted(int pid)
 
 void SourceDebugger::onAttached()
 {
-    auto session = m_attach->result();
+    std::unique_ptr<GdbSession> session(m_attach->result());
+    m_resultTaken = true;
     if (m_pendingPid > 0) {
         // A newer worker replaced the one we attached to.
         const int pid = m_pendingPid;

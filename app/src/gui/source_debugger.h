@@ -69,8 +69,10 @@ private:
     void syncBreakpoints();
 
     RunController *m_run;
-    std::shared_ptr<ks::sim::debug::GdbSession> m_session;
-    QFutureWatcher<std::shared_ptr<ks::sim::debug::GdbSession>> *m_attach = nullptr;
+    std::unique_ptr<ks::sim::debug::GdbSession> m_session;
+    /** The attach runs on the thread pool and hands over an owning pointer (taken in onAttached). */
+    QFutureWatcher<ks::sim::debug::GdbSession *> *m_attach = nullptr;
+    bool m_resultTaken = true;
     QTimer *m_poll = nullptr;
     QString m_file;
     QSet<int> m_lines;
