@@ -33,9 +33,7 @@ namespace ks::app {
 void MainWindow::createDebugging()
 {
     m_debug = new DebugController(m_run, this);
-#ifdef KS_HAVE_GDB_SESSION
     m_source = new SourceDebugger(m_run, this);
-#endif
     auto dock = [this](const QString &title, const char *name, QWidget *widget, Qt::DockWidgetArea area) {
         auto *d = new QDockWidget(title, this);
         d->setObjectName(QLatin1String(name));
@@ -159,7 +157,6 @@ void MainWindow::createDebugging()
             m_chart->selectElement(id);
         }
     });
-#ifdef KS_HAVE_GDB_SESSION
     // Source-line breakpoints (gdb on the worker): the editor margin is the list.
     connect(m_editor, &ks::editor::CodeEditor::breakpointToggled, this, [this] {
         m_source->setBreakpoints(m_workspace->controllerPath(), m_editor->breakpoints());
@@ -190,7 +187,6 @@ void MainWindow::createDebugging()
         }
     });
     connect(m_source, &SourceDebugger::resumed, this, [this] { m_editor->setExecutionLine(0); });
-#endif
     // The timeline and the state list follow a running run a few times a second (cheap redraws).
     m_debugRefresh = new QTimer(this);
     m_debugRefresh->setInterval(200);
@@ -322,23 +318,19 @@ bool MainWindow::debugShouldContinue() const
 
 bool MainWindow::debugStepSourceLine()
 {
-#ifdef KS_HAVE_GDB_SESSION
     if (m_source && m_source->stoppedInSource()) {
         m_source->stepOver();
         return true;
     }
-#endif
     return false;
 }
 
 void MainWindow::debugContinue()
 {
-#ifdef KS_HAVE_GDB_SESSION
     if (m_source && m_source->stoppedInSource()) {
         m_source->continueRun();
         return;
     }
-#endif
     if (m_run->phase() != RunController::Phase::Paused)
         return;
     const bool edited = m_debug->isChartRun() ? m_chartModified : m_editor->isModified();
@@ -415,12 +407,10 @@ void MainWindow::toggleBreakpointAtCursor()
                                  "has no gdb support to stop at C lines; use a `case STATE:` line or a condition.")
                                   .arg(line),
                               ConsolePanel::Kind::Event);
-#ifdef KS_HAVE_GDB_SESSION
     else if (m_run->phase() != RunController::Phase::Idle && !m_source->isAttached())
         m_console->appendLine(tr("Line %1: source breakpoints take effect from the next Build & Run (F5), which "
                                  "starts the controller under gdb.").arg(line),
                               ConsolePanel::Kind::Event);
-#endif
 }
 
 void MainWindow::refreshDebugMarks()
