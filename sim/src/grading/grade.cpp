@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "ks/sim/debug/state_probe.h"
 #include "monitor_support.h"
 
 namespace fs = std::filesystem;
@@ -207,6 +208,15 @@ GradeReport gradeBuild(const ControllerBuild &build, const SuiteDef &suite, cons
     report.diagnostics = build.diagnostics;
     report.compilerOutput = build.compilerOutput;
     report.compile_s = build.compileTime_s;
+    {
+        // States are named in reports the way the debugger names them: from the state enum.
+        std::ifstream in(build.sourcePath, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        const auto enums = debug::parseEnums(text.str(), build.sourcePath);
+        if (const debug::EnumDef *e = debug::stateEnum(enums, text.str(), build.sourcePath, nullptr))
+            report.stateNames = debug::denseNames(e->values);
+    }
     std::string workDir = options.workDir;
     const bool ownDir = workDir.empty();
     if (ownDir)
@@ -228,6 +238,13 @@ GradeReport gradeBuild(const ControllerBuild &build, const SuiteDef &suite, cons
     }
     report.wall_s = secondsSince(t0) + report.compile_s;
     return report;
+}
+
+std::string GradeReport::stateLabel(int32_t state) const
+{
+    if (state >= 0 && static_cast<size_t>(state) < stateNames.size() && !stateNames[state].empty())
+        return stateNames[state] + " (" + std::to_string(state) + ")";
+    return std::to_string(state);
 }
 
 GradeReport gradeSource(const std::string &source, const SuiteDef &suite, const GradeOptions &options)

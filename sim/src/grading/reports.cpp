@@ -19,13 +19,13 @@ std::string poseText(const Pose &p)
     return "(" + num(p.x_m, 2) + " m, " + num(p.y_m, 2) + " m, " + num(grading::toDeg(p.yaw_rad), 0) + " deg)";
 }
 
-/** "obstacle-front, seed 2, t = 12.34 s, pose (...), state 4". */
-std::string momentText(const FailureRef &f)
+/** "obstacle-front, seed 2, t = 12.34 s, pose (...), state DRIVE (4)". */
+std::string momentText(const GradeReport &report, const FailureRef &f)
 {
     std::string s = f.scenario + ", seed " + std::to_string(f.seed) + ", " + grading::formatTime(f.evidence.t_s) +
                     ", pose " + poseText(f.evidence.pose);
     if (f.evidence.state >= 0)
-        s += ", state " + std::to_string(f.evidence.state);
+        s += ", state " + report.stateLabel(f.evidence.state);
     return s;
 }
 
@@ -68,7 +68,7 @@ std::string requirementOutput(const GradeReport &report, const RequirementSummar
         return "not graded: the controller did not compile";
     if (r.verdict == Verdict::Fail && r.firstFailure) {
         const auto &f = *r.firstFailure;
-        return f.evidence.hint + "\nfirst failing moment: " + momentText(f) + "\n" + f.evidence.detail +
+        return f.evidence.hint + "\nfirst failing moment: " + momentText(report, f) + "\n" + f.evidence.detail +
                "\nfailed in " + std::to_string(r.failed) + " of " + std::to_string(r.passed + r.failed) +
                " runs that exercised it";
     }
@@ -87,7 +87,7 @@ std::string failureSummaryOf(const GradeReport &report, const std::string &scena
                 continue;
             out += "seed " + std::to_string(run->seed) + ": " + grading::formatTime(r.failure->t_s) + ", pose " +
                    poseText(r.failure->pose) +
-                   (r.failure->state >= 0 ? ", state " + std::to_string(r.failure->state) : std::string()) +
+                   (r.failure->state >= 0 ? ", state " + report.stateLabel(r.failure->state) : std::string()) +
                    ": " + r.failure->detail + "\n";
         }
     }
@@ -182,7 +182,7 @@ std::string formatSummary(const GradeReport &report)
         if (!header)
             out << "\nFailures (first failing moment):\n";
         header = true;
-        out << "  " << r.id << " " << r.title << ": " << momentText(*r.firstFailure) << "\n"
+        out << "  " << r.id << " " << r.title << ": " << momentText(report, *r.firstFailure) << "\n"
             << "      " << r.firstFailure->evidence.detail << "\n"
             << "      hint: " << r.firstFailure->evidence.hint << "\n";
     }

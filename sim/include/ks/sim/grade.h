@@ -57,9 +57,13 @@ struct GradeReport {
     std::vector<RequirementSummary> requirements;  ///< registry order
     double score = 0.0, maxScore = 0.0;
     double compile_s = 0.0, wall_s = 0.0;
+    /** Names of the controller's states by id, from its state enum (empty when none was found). */
+    std::vector<std::string> stateNames;
 
     /** Every counted requirement passed (compiled, no failure, none left unexercised). */
     bool allPassed() const;
+    /** "DRIVE (4)" when the state's name is known, else "4". */
+    std::string stateLabel(int32_t state) const;
     /** The runs of one scenario. */
     std::vector<const RunRecord *> runsOf(const std::string &scenario) const;
 };
