@@ -220,6 +220,25 @@ TEST(Reports, TheSummaryShowsTheTableTheFirstFailingMomentAndTheScore)
     EXPECT_FALSE(r.allPassed());
 }
 
+TEST(Reports, FailingMomentsNameTheStateFromTheControllersEnum)
+{
+    GradeReport r = syntheticReport("pushy");
+    RequirementSummary *failed = nullptr;
+    for (auto &q : r.requirements)
+        if (q.firstFailure)
+            failed = &q;
+    ASSERT_NE(failed, nullptr) << "the synthetic report has a failure";
+    failed->firstFailure->evidence.state = 4;
+    EXPECT_NE(formatSummary(r).find("state 4"), std::string::npos)
+        << "without the enum the state is shown by number:\n" << formatSummary(r);
+    r.stateNames = {"INITIAL", "PAUSE_WAIT_BUTTON_RELEASE", "UNPAUSE_WAIT_BUTTON_PRESS",
+                    "UNPAUSE_WAIT_BUTTON_RELEASE", "DRIVE", "TURN"};
+    EXPECT_NE(formatSummary(r).find("state DRIVE (4)"), std::string::npos)
+        << "with the enum the failing moment names the state:\n" << formatSummary(r);
+    EXPECT_NE(toGradescopeJson(r).find("state DRIVE (4)"), std::string::npos)
+        << "the autograder's output names the state too";
+}
+
 TEST(Reports, JUnitXmlFollowsTheSurefireSchemaAndEscapesNames)
 {
     GradeReport r = syntheticReport();
