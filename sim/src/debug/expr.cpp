@@ -11,6 +11,8 @@
 #include <cstring>
 #include <limits>
 
+#include "json.h"   // editDistance for "did you mean" hints
+
 namespace ks::sim::debug {
 
 namespace {
@@ -310,23 +312,6 @@ namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Parser
-
-int levenshtein(std::string_view a, std::string_view b)
-{
-    std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j)
-        prev[j] = static_cast<int>(j);
-    for (size_t i = 1; i <= a.size(); ++i) {
-        cur[0] = static_cast<int>(i);
-        for (size_t j = 1; j <= b.size(); ++j) {
-            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                              std::tolower(static_cast<unsigned char>(b[j - 1]));
-            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
-        }
-        std::swap(prev, cur);
-    }
-    return prev[b.size()];
-}
 
 std::string lowerCase(std::string_view s)
 {
@@ -752,7 +737,7 @@ private:
         const int length = static_cast<int>(name.size());
         int bestDistance = std::max(1, length / 3) + 1;
         for (const std::string &c : candidates) {
-            const int dist = levenshtein(name, c);
+            const int dist = json::editDistance(name, c);
             if (dist < bestDistance && dist < length) {
                 bestDistance = dist;
                 best = c;
