@@ -50,6 +50,9 @@ RequirementsPanel::RequirementsPanel(QWidget *parent) : QWidget(parent)
 
 void RequirementsPanel::setLamps(const QList<RequirementLamp> &lamps)
 {
+    // Called every frame while running: rebuild the tree (and lose the selection) only on change.
+    if (lamps == m_lamps && m_tree->topLevelItemCount() == lamps.size())
+        return;
     m_lamps = lamps;
     m_tree->clear();
     for (const auto &l : lamps) {

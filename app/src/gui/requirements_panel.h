@@ -18,6 +18,7 @@ struct RequirementLamp {
     Status status = Status::Pending;
     double at_s = -1.0;  ///< when it passed or failed, -1 if not yet
     QString message;     ///< evidence or hint from the monitor
+    bool operator==(const RequirementLamp &) const = default;
 };
 
 /**
