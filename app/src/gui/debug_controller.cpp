@@ -94,11 +94,8 @@ void DebugController::setProgram(const QString &sourcePath, std::optional<ks::ed
     m_stateNames.clear();
     m_leafIds.clear();
     const std::string text = m_source.toStdString();
-    ks::sim::Diagnostics ignored;
-    const auto enums = dbg::parseEnums(text, sourcePath.toStdString(), &ignored);
-    if (const dbg::EnumDef *e = dbg::stateEnum(enums, text, sourcePath.toStdString(), &ignored))
-        for (const auto &name : dbg::denseNames(e->values))
-            m_stateNames << QString::fromStdString(name);
+    for (const auto &name : dbg::stateNamesOf(text, sourcePath.toStdString()))
+        m_stateNames << QString::fromStdString(name);
     if (m_chart) {
         // The generated enum lists the leaves in Chart::leaves() order, from 0.
         m_leafIds = m_chart->leaves();
@@ -348,7 +345,11 @@ dbg::ExprOptions DebugController::exprOptions() const
 
 std::vector<double> DebugController::valuesAt(size_t rowIndex) const
 {
-    const auto options = exprOptions();
+    return valuesAt(exprOptions(), rowIndex);
+}
+
+std::vector<double> DebugController::valuesAt(const dbg::ExprOptions &options, size_t rowIndex) const
+{
     std::vector<double> values(options.variables.size(), 0.0);
     const auto &names = m_run->variableNames();
     const auto &rowValues = m_run->rowVariables();
@@ -436,8 +437,12 @@ void DebugController::restartMonitors(size_t rows)
 
 bool DebugController::check(const TraceRow *prev, const TraceRow &row)
 {
-    const std::vector<double> values = valuesAt(row.tick);
-    const std::vector<double> previous = prev ? valuesAt(prev->tick) : std::vector<double>{};
+    m_pendingHits.clear();
+    if (m_set->breakpoints().empty())
+        return false;   // the common case: nothing to check on this row
+    const auto options = exprOptions();
+    const std::vector<double> values = valuesAt(options, row.tick);
+    const std::vector<double> previous = prev ? valuesAt(options, prev->tick) : std::vector<double>{};
     dbg::TickContext context;
     context.variables = values;
     context.previousVariables = previous;
@@ -482,7 +487,7 @@ QList<VariableValue> DebugController::variablesAt(size_t rowIndex) const
     out.push_back({tr("state"), row.state < 0 ? tr("unknown") : QStringLiteral("%1 (%2)").arg(stateName(row.state)).arg(row.state)});
     out.push_back({tr("time in state"), tr("%1 s").arg(timeInState(rowIndex), 0, 'f', 2)});
     const auto options = exprOptions();
-    const auto values = valuesAt(rowIndex);
+    const auto values = valuesAt(options, rowIndex);
     const auto &names = m_run->variableNames();
     const bool reported = rowIndex < m_run->rowVariables().size();
     for (size_t k = 0; k < options.variables.size(); ++k) {
@@ -523,7 +528,7 @@ WhyNotView DebugController::whyNot(size_t rowIndex) const
     const TraceRow &row = rows[rowIndex];
     view.state = stateName(row.state);
     const auto options = exprOptions();
-    const auto values = valuesAt(rowIndex);
+    const auto values = valuesAt(options, rowIndex);
     const dbg::ExprEnv env(&row, true, values);
     if (!m_chart) {
         view.note = tr("Hand-written C: the IDE cannot read the if-conditions of your code, so this lists "

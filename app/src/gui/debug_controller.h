@@ -136,6 +136,8 @@ private:
     int append(DebugBreakpoint bp);
     ks::sim::debug::ExprOptions exprOptions() const;
     std::vector<double> valuesAt(size_t rowIndex) const;
+    /** The same with options already built (exprOptions() is not free: callers per row reuse it). */
+    std::vector<double> valuesAt(const ks::sim::debug::ExprOptions &options, size_t rowIndex) const;
     QString describe(const DebugBreakpoint &bp) const;
 
     RunController *m_run;
