@@ -198,7 +198,13 @@ void MainWindow::createDebugging()
         m_stateList->setActive(m_run->rows()[last].state, m_debug->timeInState(last));
         m_timeline->setCursorText(tr("t = %1 s (tick %2)").arg(m_run->rows()[last].t_s, 0, 'f', 2).arg(last));
     });
-    m_debugRefresh->start();
+    // Only while a run is going: an idle IDE has no timer waking it.
+    connect(m_run, &RunController::phaseChanged, this, [this](RunController::Phase phase) {
+        if (phase == RunController::Phase::Running)
+            m_debugRefresh->start();
+        else
+            m_debugRefresh->stop();
+    });
 }
 
 void MainWindow::connectChartDebugging()
