@@ -241,12 +241,7 @@ int cmdRun(const Args &args)
     debug::ExprOptions exprOptions;
     if (breakText) {
         // State names (DRIVE, TURN) come from the controller's enum, as the debugger's probe names them.
-        std::ifstream in(controller);
-        std::ostringstream source;
-        source << in.rdbuf();
-        const auto enums = debug::parseEnums(source.str(), controller);
-        if (const debug::EnumDef *e = debug::stateEnum(enums, source.str(), controller, nullptr))
-            breakNames.stateNames = debug::denseNames(e->values);
+        breakNames.stateNames = debug::stateNamesOfFile(controller);
         exprOptions.stateNames = breakNames.stateNames;
         debug::ExprError exprError;
         // Checked before compiling the controller; controller variables are known only after it.

@@ -415,6 +415,19 @@ std::vector<std::string> denseNames(const std::vector<EnumValue> &values)
     return names;
 }
 
+std::vector<std::string> stateNamesOf(std::string_view source, const std::string &file)
+{
+    const std::vector<EnumDef> enums = parseEnums(source, file);
+    const EnumDef *e = stateEnum(enums, source, file, nullptr);
+    return e ? denseNames(e->values) : std::vector<std::string>{};
+}
+
+std::vector<std::string> stateNamesOfFile(const std::string &path)
+{
+    std::string source;
+    return readFile(path, &source) ? stateNamesOf(source, path) : std::vector<std::string>{};
+}
+
 // ---------------------------------------------------------------------------------------------
 // ELF64 (little-endian), read without <elf.h> so the reader itself is portable.
 

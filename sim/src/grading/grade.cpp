@@ -208,15 +208,8 @@ GradeReport gradeBuild(const ControllerBuild &build, const SuiteDef &suite, cons
     report.diagnostics = build.diagnostics;
     report.compilerOutput = build.compilerOutput;
     report.compile_s = build.compileTime_s;
-    {
-        // States are named in reports the way the debugger names them: from the state enum.
-        std::ifstream in(build.sourcePath, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        const auto enums = debug::parseEnums(text.str(), build.sourcePath);
-        if (const debug::EnumDef *e = debug::stateEnum(enums, text.str(), build.sourcePath, nullptr))
-            report.stateNames = debug::denseNames(e->values);
-    }
+    // States are named in reports the way the debugger names them: from the state enum.
+    report.stateNames = debug::stateNamesOfFile(build.sourcePath);
     std::string workDir = options.workDir;
     const bool ownDir = workDir.empty();
     if (ownDir)

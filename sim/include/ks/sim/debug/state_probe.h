@@ -65,6 +65,11 @@ const EnumDef *stateEnum(const std::vector<EnumDef> &enums, std::string_view sou
 /** Dense names by value of `values` (gaps empty; values outside 0..4095 are left out). */
 std::vector<std::string> denseNames(const std::vector<EnumValue> &values);
 
+/** The state names of a controller source by value (stateEnum + denseNames); empty when none. */
+std::vector<std::string> stateNamesOf(std::string_view source, const std::string &file);
+/** The same for a file on disk (empty when it cannot be read). */
+std::vector<std::string> stateNamesOfFile(const std::string &path);
+
 /** One symbol of an ELF64 object file. */
 struct ElfSymbol {
     std::string name;            ///< as stored: "state", "state.0" (gcc's name for a function-static)
