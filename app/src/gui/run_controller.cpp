@@ -301,8 +301,11 @@ void RunController::collect(Batch batch)
 {
     if (batch.rows.empty())
         return;
-    if (m_runner && m_variableNames.size() < m_runner->variableNames().size())
-        m_variableNames = m_runner->variableNames();   // names only grow (a swap may add one)
+    if (m_runner) {
+        std::vector<std::string> names = m_runner->variableNames();   // one shared-memory read per batch
+        if (m_variableNames.size() < names.size())
+            m_variableNames = std::move(names);   // names only grow (a swap may add one)
+    }
     const size_t before = m_rows.size();
     const bool wasResyncing = resyncing();
     bool hit = false;
