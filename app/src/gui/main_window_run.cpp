@@ -21,16 +21,6 @@
 #include <QTimer>
 
 namespace ks::app {
-namespace {
-bool sameFile(const QString &a, const QString &b)
-{
-    const QFileInfo fa(a), fb(b);
-    if (fa.exists() && fb.exists())
-        return fa.canonicalFilePath() == fb.canonicalFilePath();
-    return fa.absoluteFilePath() == fb.absoluteFilePath();
-}
-} // namespace
-
 void MainWindow::connectRun()
 {
     connect(m_run, &RunController::buildFinished, this, &MainWindow::onBuildFinished);

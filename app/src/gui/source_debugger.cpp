@@ -2,6 +2,7 @@
 #include "gui/source_debugger.h"
 
 #include "gui/run_controller.h"
+#include "gui/workspace.h"
 
 #include "ks/sim/debug/gdb_mi.h"
 
@@ -15,16 +16,6 @@
 namespace ks::app {
 
 using ks::sim::debug::GdbSession;
-
-namespace {
-bool samePath(const QString &a, const QString &b)
-{
-    const QFileInfo fa(a), fb(b);
-    if (fa.exists() && fb.exists())
-        return fa.canonicalFilePath() == fb.canonicalFilePath();
-    return fa.absoluteFilePath() == fb.absoluteFilePath();
-}
-} // namespace
 
 SourceDebugger::SourceDebugger(RunController *run, QObject *parent)
     : QObject(parent), m_run(run), m_attach(new QFutureWatcher<GdbSession *>(this)),
@@ -72,7 +63,7 @@ void SourceDebugger::onWorkerStarted(int pid)
     m_numbers.clear();
     m_stopped = false;
     // Only a hand-written controller whose file has the breakpoints (not a chart's generated C).
-    if (m_lines.isEmpty() || pid <= 0 || !samePath(QString::fromStdString(m_run->lastBuild().sourcePath), m_file)) {
+    if (m_lines.isEmpty() || pid <= 0 || !sameFile(QString::fromStdString(m_run->lastBuild().sourcePath), m_file)) {
         m_run->setHold(false);
         return;
     }
@@ -165,7 +156,7 @@ void SourceDebugger::onPoll()
     m_stopLine = stop->line;
     if (m_run->phase() == RunController::Phase::Running)
         m_run->pause();
-    if (!m_file.isEmpty() && !samePath(m_stopFile, m_file) && stop->reason == "end-stepping-range") {
+    if (!m_file.isEmpty() && !sameFile(m_stopFile, m_file) && stop->reason == "end-stepping-range") {
         // Stepped out of the student's file (into the runtime): go on to the next stop.
         m_stopped = false;
         m_session->continueRun();

@@ -207,4 +207,12 @@ bool Workspace::setSetting(const QString &key, const QJsonValue &value)
                                QJsonDocument(m_settings).toJson(QJsonDocument::Indented), nullptr);
 }
 
+bool sameFile(const QString &a, const QString &b)
+{
+    const QFileInfo fa(a), fb(b);
+    if (fa.exists() && fb.exists())
+        return fa.canonicalFilePath() == fb.canonicalFilePath();
+    return fa.absoluteFilePath() == fb.absoluteFilePath();
+}
+
 } // namespace ks::app

@@ -78,4 +78,7 @@ private:
 /** Writes bytes atomically (QSaveFile); false with a message naming the file on failure. */
 bool writeFileAtomically(const QString &path, const QByteArray &bytes, QString *error);
 
+/** True when both paths name the same file (canonical paths when both exist, else absolute). */
+bool sameFile(const QString &a, const QString &b);
+
 } // namespace ks::app
