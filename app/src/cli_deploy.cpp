@@ -61,6 +61,7 @@ bool buildFromArgs(const ArgParser &p, const std::string &controller, const std:
     req.myRioLibraryDir = p.get("--myrio-lib").value_or("");
     req.navDir = p.get("--nav-dir").value_or("");
     req.includeSiblings = !p.has("--no-siblings");
+    req.objectCacheDir = defaultObjectCacheDir();   // the runtime is compiled once, as in the IDE
     result = buildRobot(req);
     for (const auto &m : result.messages)
         std::cerr << m.format() << '\n';

@@ -12,6 +12,7 @@
 #include <QProcessEnvironment>
 #include <QRandomGenerator>
 #include <QRegularExpression>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QThread>
 
@@ -210,6 +211,13 @@ std::vector<std::string> navRuntimeSources(const std::string &navDir, bool withN
         }
     }
     return out;
+}
+
+std::string defaultObjectCacheDir()
+{
+    return (QStandardPaths::writableLocation(QStandardPaths::GenericCacheLocation) +
+            QStringLiteral("/kobuki-studio/robot-objects"))
+        .toStdString();
 }
 
 RobotBuildResult buildRobot(const RobotBuildRequest &request)

@@ -154,8 +154,7 @@ void DeployPanel::showEvent(QShowEvent *event)
                          .toStdString();
     req.toolchain = tc;
     req.includeSiblings = false;
-    req.objectCacheDir =
-        (QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/robot-objects").toStdString();
+    req.objectCacheDir = ks::deploy::defaultObjectCacheDir();
     auto out = std::make_shared<QTemporaryDir>();
     req.output = out->filePath(QStringLiteral("warm-up")).toStdString();
     (void)QtConcurrent::run([req, out] { ks::deploy::buildRobot(req); });
@@ -172,8 +171,7 @@ void DeployPanel::startBuild(const QString &controllerPath, const ks::deploy::To
     if (tc.kind != ks::deploy::ToolchainKind::Host)   // NI's library needs the myRIO itself
         req.myRioLibraryDir = m_myRioLib->text().trimmed().toStdString();
     // The nav runtime is compiled once per toolchain and reused: a deploy compiles the student's files.
-    req.objectCacheDir =
-        (QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/robot-objects").toStdString();
+    req.objectCacheDir = ks::deploy::defaultObjectCacheDir();
     const QString binary = m_buildDir->filePath(tc.kind == ks::deploy::ToolchainKind::Host
                                                     ? QStringLiteral("kobuki-robot-host")
                                                     : QStringLiteral("kobuki-robot"));

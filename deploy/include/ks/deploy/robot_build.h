@@ -29,6 +29,12 @@ struct RobotBuildRequest {
     std::string objectCacheDir;
 };
 
+/**
+ * Where the IDE and the CLI keep compiled nav runtime objects (RobotBuildRequest::objectCacheDir):
+ * <user cache>/kobuki-studio/robot-objects (XDG_CACHE_HOME or ~/.cache on Linux).
+ */
+std::string defaultObjectCacheDir();
+
 /** What the build did. */
 struct RobotBuildResult {
     Status status;
