@@ -154,47 +154,6 @@ void executeJobs(std::vector<Job *> &jobs, int nJobs, const std::function<void(c
     });
 }
 
-/** True when the C text defines (not just declares) the course's controller function. */
-bool definesController(const std::string &text)
-{
-    const std::string name = "KobukiNavigationStatechart";
-    for (size_t pos = text.find(name); pos != std::string::npos; pos = text.find(name, pos + 1)) {
-        const size_t end = pos + name.size();
-        if (pos > 0 && (std::isalnum(static_cast<unsigned char>(text[pos - 1])) || text[pos - 1] == '_'))
-            continue;
-        size_t i = end;
-        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-            ++i;
-        if (i >= text.size() || text[i] != '(')
-            continue;
-        int depth = 0;
-        for (; i < text.size(); ++i) {
-            if (text[i] == '(')
-                ++depth;
-            else if (text[i] == ')' && --depth == 0)
-                break;
-        }
-        for (++i; i < text.size(); ++i) {
-            if (std::isspace(static_cast<unsigned char>(text[i])))
-                continue;
-            if (text.compare(i, 2, "/*") == 0) {
-                size_t close = text.find("*/", i + 2);
-                i = close == std::string::npos ? text.size() : close + 1;
-                continue;
-            }
-            if (text.compare(i, 2, "//") == 0) {
-                size_t nl = text.find('\n', i);
-                i = nl == std::string::npos ? text.size() : nl;
-                continue;
-            }
-            break;
-        }
-        if (i < text.size() && text[i] == '{')
-            return true;
-    }
-    return false;
-}
-
 } // namespace
 
 GradeReport gradeBuild(const ControllerBuild &build, const SuiteDef &suite, const GradeOptions &options)

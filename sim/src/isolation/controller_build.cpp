@@ -328,6 +328,11 @@ Diagnostics parseDiagnostics(const std::string &output,
 
 } // namespace
 
+bool definesController(const std::string &source)
+{
+    return scanDefinition(codeOnly(source), "KobukiNavigationStatechart").defined;
+}
+
 std::string navRuntimeDir()
 {
     std::error_code ec;

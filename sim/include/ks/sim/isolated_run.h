@@ -44,6 +44,9 @@ struct BuildOptions {
  */
 ControllerBuild buildController(const std::string &source, const BuildOptions &options = {});
 
+/** True when a C source defines the course's controller function (comments and strings ignored). */
+bool definesController(const std::string &source);
+
 /** Removes the temp dir of a build made by buildController (no-op for a caller-given dir). */
 void discardBuild(ControllerBuild &build);
 
