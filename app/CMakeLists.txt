@@ -11,6 +11,8 @@ if(KS_BUILD_GUI)
     src/gui/main_window_files.cpp
     src/gui/main_window_run.cpp
     src/gui/main_window_grade.cpp
+    src/gui/main_window_tests.cpp
+    src/gui/tests_panel.cpp
     src/gui/main_window_chart.cpp
     src/gui/plot_panel.cpp
     src/gui/requirements_panel.cpp

@@ -642,6 +642,7 @@ TestRunResult runTestScenario(const ControllerBuild &build, const TestScenario &
         std::sort(spec.config.presses.begin(), spec.config.presses.end(),
                   [](const PressDef &a, const PressDef &b) { return a.at_s < b.at_s; });
         result.outcome = runIsolated(build, spec);
+        result.spec = spec;
         ++result.runs;
         if (result.outcome.end == RunEnd::WorkerError) {
             result.error = result.outcome.message;

@@ -71,6 +71,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     connectRun();
     createDebugging();
     createRobotLog();
+    createTests();   // main_window_tests.cpp
     connect(m_workspace, &Workspace::changedOnDisk, this, &MainWindow::onChangedOnDisk);
     m_autosaveTimer->setInterval(options.autosaveInterval_ms);
     connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);

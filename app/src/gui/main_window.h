@@ -53,6 +53,7 @@ class RobotLogSession;
 class RunController;
 class SensorPanel;
 class SimView;
+class TestsPanel;
 class WorldDocument;
 class WorldEditTool;
 class Workspace;
@@ -171,6 +172,33 @@ public:
      */
     bool openGradedFailure(const GradedRun &run);
 
+    // ---- scenario tests (main_window_tests.cpp) ----
+    TestsPanel *testsPanel() const { return m_tests; }
+    /** Lists the workspace's *.scenario.json files (and the bundled ones for the template) in the Tests panel. */
+    void reloadTests();
+    /**
+     * Runs these scenario files (empty = every file listed) against the controller in front (the
+     * chart's generated C or the workspace's .c, saved first) in the isolated worker, off the GUI
+     * thread; the panel shows each expectation, the chart its coverage. testsFinished() at the end.
+     */
+    void runTests(const QStringList &paths = {});
+    bool testsRunning() const { return m_testing; }
+    /**
+     * Opens failed expectation `step` of `path` (from the last test run) at its failing moment:
+     * the scenario's world, profile and seed, its presses and injections, run at full speed to the
+     * failure's t and stopped there on the timeline. False (reason in the console) if no such failure.
+     */
+    bool openTestFailure(const QString &path, int step);
+    /** Chart coverage on/off (View menu); the last run's or test run's coverage is kept. */
+    void setCoverageShown(bool on);
+    /**
+     * Run > Record scenario...: writes the last run's presses (B0..B2, with their times), its world,
+     * profile and seed, and an `expect` skeleton for its final state into `path`, a new
+     * *.scenario.json (saved atomically; an existing file is replaced only when the asker agrees).
+     * False, with the reason said, when there is no run to record or the file cannot be written.
+     */
+    bool recordScenario(const QString &path);
+
     // ---- statecharts (main_window_chart.cpp) ----
     /**
      * Opens any document by its kind: a statechart (.scxml), a world (.json) or a controller (.c).
@@ -243,6 +271,8 @@ public:
     void runOnVirtualKobuki();
 
 signals:
+    /** A test run ended: expectations held, failed (or not checked), and files that could not run. */
+    void testsFinished(int passed, int failed, int errors);
     /** A Grade run finished (score out of maxScore). */
     void gradeFinished(double score, double maxScore);
 
@@ -326,6 +356,25 @@ private:
     QStringList m_gradeScenarios;                   ///< setGradeScope()
     int m_gradeSeeds = 0;
     bool m_gradePinned = false;   ///< the panel shows the graded lamps (not the live ones) until the next F5
+    /**
+     * Runs `source` in the open world with `config` at full speed and stops on the first row at or
+     * after `at_s` (the debugger's one-shot stop, message `reason`), the timeline scrubbed there;
+     * `stopped` then, or `endedEarly(last t)` when the run ends before that moment.
+     */
+    void runToMoment(const QString &source, const ks::sim::SimConfig &config, double at_s, const QString &reason,
+                     std::function<void()> stopped, std::function<void(double reached_s)> endedEarly);
+    // ---- scenario tests (main_window_tests.cpp) ----
+    struct TestSession;
+    void createTests();
+    /** Shows the last test run's results in the panel and the coverage on the chart. */
+    void onTestsFinished();
+    /** The chart's coverage from the last run (normal or test): dims what it never reached. */
+    void updateChartCoverage();
+    void coverageOfLastRun();
+    TestsPanel *m_tests = nullptr;
+    std::shared_ptr<TestSession> m_testSession;
+    bool m_testing = false;
+    QAction *m_coverageAction = nullptr;
     // ---- robot log ----
     void createRobotLog();
     void onOpenRobotLogAction();

@@ -105,6 +105,8 @@ bool MainWindow::openController(const QString &path)
 
 void MainWindow::loadWorkspaceSettings()
 {
+    if (m_tests)
+        reloadTests();   // the new workspace's scenario files
     const QJsonObject s = m_workspace->settings();
     // The workspace's own worlds (worlds/*.json) join the bundled ones in the chooser.
     const QDir worlds(m_workspace->worldsFolder());

@@ -390,48 +390,63 @@ bool MainWindow::openGradedFailure(const GradedRun &run)
                                   .arg(run.profile)
                                   .arg(run.at_s, 0, 'f', 2));
     statusBar()->showMessage(m_requirements->notice());
-    // At full speed up to the failing tick; the one-shot stop of the debugger halts it there.
-    m_debug->stopAtTime(run.at_s, reason);
+    runToMoment(qs(report.sourcePath), scenario->spec.config, run.at_s, reason,
+                [this, reason, run] {
+                    m_requirements->setNotice(reason + QStringLiteral("\n") +
+                                              tr("Reproduce it on the command line: %1").arg(run.reproduce));
+                },
+                [this, run](double reached) {
+                    const QString text = tr("The reproduced run ended at t = %1 s, before %2's failing moment (%3 s): "
+                                            "the controller or the world changed since the grade.")
+                                             .arg(reached, 0, 'f', 2)
+                                             .arg(run.requirement)
+                                             .arg(run.at_s, 0, 'f', 2);
+                    m_console->appendLine(text, ConsolePanel::Kind::Error);
+                    m_requirements->setNotice(text);
+                    statusBar()->showMessage(text);
+                });
+    return true;
+}
+
+void MainWindow::runToMoment(const QString &source, const ks::sim::SimConfig &config, double at_s,
+                             const QString &reason, std::function<void()> stopped,
+                             std::function<void(double reached_s)> endedEarly)
+{
+    // At full speed up to the moment; the one-shot stop of the debugger halts it there.
+    m_debug->stopAtTime(at_s, reason);
     m_run->setSpeed(0.0);
-    auto stopped = std::make_shared<QMetaObject::Connection>();
+    auto stoppedConn = std::make_shared<QMetaObject::Connection>();
     auto ended = std::make_shared<QMetaObject::Connection>();
-    auto finish = [this, stopped, ended] {
-        disconnect(*stopped);
+    auto finish = [this, stoppedConn, ended] {
+        disconnect(*stoppedConn);
         disconnect(*ended);
         m_run->setSpeed(m_speedBox->currentData().toDouble());
     };
-    *stopped = connect(m_debug, &DebugController::stopped, this,
-                       [this, finish, reason, run](uint32_t tick, const QString &text) {
-                           if (!text.contains(reason))
-                               return;
-                           finish();
-                           scrubTo(int(tick));   // the timeline's cursor on the failing tick (not "live")
-                           statusBar()->showMessage(reason);   // stays until the next message
-                           m_requirements->setNotice(reason + QStringLiteral("\n") +
-                                                     tr("Reproduce it on the command line: %1").arg(run.reproduce));
-                       });
-    // The old run ends first (while the graded source builds): only an end after the start counts.
+    *stoppedConn = connect(m_debug, &DebugController::stopped, this,
+                           [this, finish, reason, stopped](uint32_t tick, const QString &text) {
+                               if (!text.contains(reason))
+                                   return;
+                               finish();
+                               scrubTo(int(tick));   // the timeline's cursor on the moment (not "live")
+                               statusBar()->showMessage(reason);   // stays until the next message
+                               if (stopped)
+                                   stopped();
+                           });
+    // The old run ends first (while the source builds): only an end after the start counts.
     auto started = std::make_shared<bool>(false);
-    *ended = connect(m_run, &RunController::phaseChanged, this, [this, finish, run, started](RunController::Phase phase) {
-        if (phase == RunController::Phase::Running)
-            *started = true;
-        if (phase != RunController::Phase::Ended || !*started || !m_debug->stopAtTimePending())
-            return;
-        finish();
-        m_debug->stopAtTime(-1.0, {});
-        const double reached = m_run->rows().empty() ? 0.0 : m_run->rows().back().t_s;
-        const QString text = tr("The reproduced run ended at t = %1 s, before %2's failing moment (%3 s): "
-                                "the controller or the world changed since the grade.")
-                                 .arg(reached, 0, 'f', 2)
-                                 .arg(run.requirement)
-                                 .arg(run.at_s, 0, 'f', 2);
-        m_console->appendLine(text, ConsolePanel::Kind::Error);
-        m_requirements->setNotice(text);
-        statusBar()->showMessage(text);
-    });
-    m_run->buildAndRun(qs(report.sourcePath), m_worldDoc->world(), scenario->spec.config);
+    *ended = connect(m_run, &RunController::phaseChanged, this,
+                     [this, finish, started, endedEarly](RunController::Phase phase) {
+                         if (phase == RunController::Phase::Running)
+                             *started = true;
+                         if (phase != RunController::Phase::Ended || !*started || !m_debug->stopAtTimePending())
+                             return;
+                         finish();
+                         m_debug->stopAtTime(-1.0, {});
+                         if (endedEarly)
+                             endedEarly(m_run->rows().empty() ? 0.0 : m_run->rows().back().t_s);
+                     });
+    m_run->buildAndRun(source, m_worldDoc->world(), config);
     updateRunActions();
-    return true;
 }
 
 } // namespace ks::app

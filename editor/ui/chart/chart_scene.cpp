@@ -28,6 +28,7 @@ public:
     QString id, title, body;
     NodeKind kind = NodeKind::State;
     bool composite = false, selected = false, active = false, activeLeaf = false, breakpoint = false;
+    bool uncovered = false; // coverage: never entered in the last run (drawn faded, dashed border)
     int mark = 0; // 0 none, 1 warning, 2 error
     QRectF rect;
 
@@ -64,6 +65,10 @@ public:
             p->setFont(f);
             p->drawText(rect, Qt::AlignCenter, QStringLiteral("H"));
             return;
+        }
+        if (uncovered && !selected && !active) {
+            p->setOpacity(0.4);
+            pen.setStyle(Qt::DashLine);
         }
         p->setPen(pen);
         p->setBrush(activeLeaf ? QColor(165, 225, 175)
@@ -119,6 +124,7 @@ public:
     QString id, label;
     int priority = 1;
     bool showPriority = true, selected = false, flash = false, breakpoint = false;
+    bool uncovered = false; // coverage: never taken in the last run (drawn thin and dashed)
     int mark = 0;
     QPainterPath path;
     QPolygonF arrow;
@@ -148,10 +154,14 @@ public:
     {
         p->setRenderHint(QPainter::Antialiasing);
         const QColor c = selected ? kSelect : flash ? kFlash : mark == 2 ? kError : mark == 1 ? kWarning : kInk;
-        p->setPen(QPen(c, selected ? 2.2 : flash ? 3.5 : 1.3));
+        const bool thin = uncovered && !selected && !flash;   // coverage: never taken
+        const QColor ink = thin ? QColor(150, 150, 150) : c;
+        const double width = selected ? 2.2 : flash ? 3.5 : thin ? 0.9 : 1.3;
+        p->setPen(QPen(ink, width, thin ? Qt::DashLine : Qt::SolidLine));
         p->setBrush(Qt::NoBrush);
         p->drawPath(path);
-        p->setBrush(c);
+        p->setPen(QPen(ink, width));
+        p->setBrush(ink);
         p->drawPolygon(arrow);
         QFont f = p->font();
         f.setPointSizeF(8);
@@ -161,7 +171,7 @@ public:
             p->setPen(Qt::NoPen);
             p->setBrush(QColor(255, 255, 255, 220));
             p->drawRect(r);
-            p->setPen(c);
+            p->setPen(ink);
             p->drawText(r, Qt::AlignCenter | Qt::TextWordWrap, label);
         }
         if (showPriority) {
@@ -267,6 +277,14 @@ void ChartScene::setBreakpointMarks(const QSet<QString> &ids)
     rebuild();
 }
 
+void ChartScene::setUncovered(const QSet<QString> &ids)
+{
+    if (ids == m_uncovered)
+        return;
+    m_uncovered = ids;
+    rebuild();
+}
+
 void ChartScene::setDiagnostics(const ChartDiagnostics &d)
 {
     m_marks.clear();
@@ -317,9 +335,12 @@ void ChartScene::rebuild()
         it->activeLeaf = n.id == m_active;
         it->mark = m_marks.contains(n.id) ? (m_markIsError.value(n.id) ? 2 : 1) : 0;
         it->breakpoint = m_breakMarks.contains(n.id);
+        it->uncovered = m_uncovered.contains(n.id);
         it->setZValue(c.ancestors(n.id).size() * 2 + (n.kind == NodeKind::State ? 0 : 1));
         if (it->mark)
             it->setToolTip(m_marks.value(n.id).join(QLatin1Char('\n')));
+        else if (it->uncovered)
+            it->setToolTip(tr("Never entered in the last run or test run (coverage; View > Show coverage on the chart)"));
         else if (!n.comment.isEmpty())
             it->setToolTip(n.comment);
         addItem(it);
@@ -338,6 +359,9 @@ void ChartScene::rebuild()
         e->mark = m_marks.contains(t.id) ? (m_markIsError.value(t.id) ? 2 : 1) : 0;
         e->flash = t.id == m_flash;
         e->breakpoint = m_breakMarks.contains(t.id);
+        e->uncovered = m_uncovered.contains(t.id);
+        if (e->uncovered)
+            e->setToolTip(tr("Never taken in the last run or test run (coverage; View > Show coverage on the chart)"));
         QStringList parts;
         if (t.after_ms > 0)
             parts << QStringLiteral("after(%1 ms)").arg(t.after_ms);

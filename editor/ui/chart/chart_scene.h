@@ -47,6 +47,12 @@ public:
     /** Elements (states, transitions) that carry a breakpoint: drawn with a marker dot. */
     void setBreakpointMarks(const QSet<QString> &ids);
     QSet<QString> breakpointMarks() const { return m_breakMarks; }
+    /**
+     * Coverage: ids of states never entered and transitions never taken in the last run (drawn
+     * faded / thin and dashed, with a tooltip saying so); empty shows everything normally.
+     */
+    void setUncovered(const QSet<QString> &ids);
+    QSet<QString> uncovered() const { return m_uncovered; }
     /** Marks elements with findings (validation, compiler). */
     void setDiagnostics(const ChartDiagnostics &d);
     /** Scene position of an element's centre (node) or label (transition). */
@@ -86,6 +92,7 @@ private:
     QString m_active;
     QString m_flash;
     QSet<QString> m_breakMarks;
+    QSet<QString> m_uncovered;
     QMap<QString, QStringList> m_marks; // id -> messages
     QMap<QString, bool> m_markIsError;
     bool m_showGrid = true;

@@ -190,6 +190,7 @@ struct TestRunOptions {
 struct TestRunResult {
     std::vector<StepOutcome> steps;   ///< index = step index
     RunOutcome outcome;               ///< the final run (rows, console, how it ended)
+    RunSpec spec;                     ///< the final run's spec (world file, duration, presses, injections): reproduces it
     int runs = 0;                     ///< worker runs (1 + one per input step anchored on a condition)
     int passed = 0;
     int failed = 0;
