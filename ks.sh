@@ -10,7 +10,7 @@ cd "$here"
 export CCACHE_BASEDIR="$here"
 export CCACHE_NOHASHDIR=1   # debug info keeps relative paths; the cwd must not split the cache
 
-PACKAGES=(qt6-base-dev qt6-base-dev-tools libqscintilla2-qt6-dev libbox2d-dev libeigen3-dev
+PACKAGES=(qt6-base-dev qt6-base-dev-tools libqscintilla2-qt6-dev libqcustomplot-dev libbox2d-dev libeigen3-dev
   libssh-dev libgtest-dev libgmock-dev ninja-build ccache cmake g++ clang libclang-rt-14-dev
   gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user openssh-server openssh-client
   xvfb xauth imagemagick gdb qt6-svg-dev libseccomp-dev pkg-config

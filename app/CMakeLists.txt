@@ -2,6 +2,7 @@
 if(KS_BUILD_GUI)
   # The IDE window: a library so tests link everything but main (tests/app).
   find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport Concurrent)
+  find_package(QCustomPlot REQUIRED)   # the Plots panel (libqcustomplot-dev, Qt 6 build)
   add_library(ks_app_gui STATIC
     src/gui/console_panel.cpp
     src/gui/diagnostics_panel.cpp
@@ -45,6 +46,7 @@ if(KS_BUILD_GUI)
   target_include_directories(ks_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_features(ks_app_gui PUBLIC cxx_std_20)
   target_link_libraries(ks_app_gui PUBLIC ks::sim ks::editor_ui Qt6::Widgets Qt6::Concurrent)
+  target_link_libraries(ks_app_gui PRIVATE QCustomPlot::QCustomPlot)
   target_link_libraries(ks_app_gui PUBLIC ks::deploy ks::virtual_kobuki)   # ---- deploy ----
   target_compile_definitions(ks_app_gui PRIVATE KS_VERSION="${PROJECT_VERSION}")
   # Help -> Student guide in a build tree (an installed IDE finds <prefix>/share/doc/kobuki-studio).

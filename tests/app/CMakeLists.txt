@@ -3,12 +3,14 @@ if(NOT KS_BUILD_GUI)
   return()
 endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+find_package(QCustomPlot REQUIRED)   # test_plot_panel looks into the plot
 ks_add_gtest(test_app_gui
   SOURCES gui_test_support.cpp test_workspace.cpp test_editor.cpp test_world_edit.cpp test_run_flow.cpp
           test_requirements.cpp test_chart_tab.cpp test_chart_document.cpp test_chart_flow.cpp test_documents.cpp
           test_play_clicks.cpp test_open_file.cpp test_window_fit.cpp test_first_steps.cpp test_grade_view.cpp
+          test_plot_panel.cpp
           test_debug.cpp   # ---- debugging ----
-  LIBS ks::app_gui Qt6::Test)
+  LIBS ks::app_gui Qt6::Test QCustomPlot::QCustomPlot)
 
 # The real window on a private X server: not blank, and the robot drawn where the simulation says.
 add_test(NAME app_gui_screenshot_xvfb

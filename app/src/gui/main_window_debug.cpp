@@ -295,6 +295,7 @@ void MainWindow::showDebugRow(size_t index)
     }
     m_timeline->timeline()->refresh();
     m_timeline->timeline()->setCursorRow(m_shownRow);
+    m_plots->setCursorTime(m_shownRow >= 0 ? row.t_s : -1.0);
     m_timeline->setCursorText(tr("t = %1 s (tick %2)%3")
                                   .arg(row.t_s, 0, 'f', 2)
                                   .arg(row.tick)
