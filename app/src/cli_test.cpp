@@ -15,6 +15,7 @@
 #include "ks/sim/debug/state_probe.h"
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/reports.h"
+#include "ks/sim/scenario_propose.h"
 #include "ks/sim/scenario_test.h"
 
 namespace fs = std::filesystem;
@@ -289,6 +290,60 @@ struct Built {
     bool ok = false;
 };
 
+/**
+ * `test --propose DIR`: the skeletons for what `covered` left out, written into DIR (created);
+ * an existing file is kept and the skeleton goes to NAME-2.scenario.json. False on a write error.
+ */
+bool writeProposals(const std::string &dir, const std::string &controller, const Coverage &covered,
+                    const ChartModel *chart, KsProfile profile, int32_t initialState)
+{
+    std::cout << "\nproposals (test --propose " << dir << "):\n";
+    if (covered.statesDeclared() == 0) {
+        std::cout << "  " << controller << " declares no state enum: nothing to propose\n";
+        return true;
+    }
+    ProposeOptions o;
+    o.stateNames = covered.stateNames;
+    o.initialState = initialState >= 0 ? initialState : 0;
+    o.profile = profile;
+    o.period_s = controlPeriod(profile);
+    const ProposeResult proposed = chart ? proposeScenarios(*chart, covered, o) : proposeForStates(covered, o);
+    if (!chart)
+        std::cout << "  " << controller << " is hand-written C: without a chart its transitions are not known, only the\n"
+                  << "  states of its enum; each never-entered state gets a skeleton with one \"todo\" expectation\n"
+                  << "  (write the presses and injections that lead there yourself)\n";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+        std::cerr << "kobuki-studio test: --propose " << dir << ": " << ec.message() << '\n';
+        return false;
+    }
+    for (const auto &sc : proposed.scenarios) {
+        fs::path file = fs::path(dir) / (sc.name + ".scenario.json");
+        for (int n = 2; fs::exists(file, ec); ++n)
+            file = fs::path(dir) / (sc.name + "-" + std::to_string(n) + ".scenario.json");
+        std::string error;
+        if (!writeTextFile(file.string(), sc.json, &error)) {
+            std::cerr << "kobuki-studio test: " << error << " (--propose)\n";
+            return false;
+        }
+        std::string via;
+        for (const auto &id : sc.path)
+            via += (via.empty() ? "" : " ") + id;
+        std::cout << "  wrote " << file.string() << ": " << sc.goal;
+        if (!via.empty())
+            std::cout << " via " << via;
+        if (sc.todos)
+            std::cout << " (" << sc.todos << " todo)";
+        std::cout << '\n';
+    }
+    for (const auto &u : proposed.unreachable)
+        std::cout << "  not proposed: " << u << '\n';
+    if (proposed.scenarios.empty() && proposed.unreachable.empty())
+        std::cout << "  nothing to propose: every state was entered and every transition taken\n";
+    return true;
+}
+
 } // namespace
 
 int cmdTest(const Args &args)
@@ -309,16 +364,26 @@ int cmdTest(const Args &args)
         "\n"
         "The same inputs give the same result: --seed N replaces every scenario's seed.\n"
         "\n"
+        "--propose DIR (scenarios optional) then writes scenario skeletons into DIR for what the\n"
+        "scenarios left out: for a statechart, the shortest path of transitions (breadth first, as\n"
+        "XState's shortest paths) to each never-entered state (reach-STATE.scenario.json) and each\n"
+        "never-taken transition (take-T5.scenario.json), with the presses and injections read off the\n"
+        "guards (B0..B2, bumps, cliffs, wheel drops, after(N ms) timers); an expectation whose guard\n"
+        "reads anything else (netAngle, chart variables) is marked \"todo\". Hand-written C has no\n"
+        "transition list: each never-entered state of its enum gets a skeleton with a \"todo\"\n"
+        "expectation only. Existing files are never overwritten.\n"
+        "\n"
         "Exit codes: 0 every expectation held, 1 some expectation failed (or could not be checked),\n"
         "2 bad input (a scenario error is printed as file:line:column: error: ... [field]; compile\n"
         "errors as file:line:column: error: ...).");
     p.positional("CONTROLLER SCENARIO.json...",
                  "the controller (a .c file - its folder's other .c files too - or a statechart .scxml), then one or "
-                 "more scenario files", 2, 1000);
+                 "more scenario files (none with --propose)", 1, 1000);
     p.value("--junit", "FILE", "write JUnit XML (one testcase per expectation, coverage as properties); - = stdout");
     p.value("--json", "FILE", "write the results and coverage as JSON; - = stdout");
     p.value("--seed", "N", "run every scenario with this seed instead of its own");
     p.flag("--quiet", "print only failures and the totals");
+    p.value("--propose", "DIR", "write scenario skeletons for the states and transitions not covered into DIR");
     if (!p.parse(args)) {
         std::cerr << "kobuki-studio test: " << p.error() << '\n';
         return kExitUsage;
@@ -328,7 +393,8 @@ int cmdTest(const Args &args)
         return kExitOk;
     }
     const auto &pos = p.positionals();
-    if (pos.size() < 2) {
+    const std::optional<std::string> proposeDir = p.get("--propose");
+    if (pos.size() < 2 && !proposeDir) {
         std::cerr << "kobuki-studio test: expected CONTROLLER and at least one SCENARIO.json (see 'kobuki-studio test --help')\n";
         return kExitUsage;
     }
@@ -375,12 +441,17 @@ int cmdTest(const Args &args)
                 discardBuild(v.build);
         }
     } cleanup{builds};
-    for (const auto &r : ran) {
-        if (builds.count(r.scenario.profile))
+    std::vector<KsProfile> profiles;
+    for (const auto &r : ran)
+        profiles.push_back(r.scenario.profile);
+    if (profiles.empty())
+        profiles.push_back(KS_PROFILE_ROBOT);   // --propose without scenarios: the names and the chart
+    for (KsProfile profile : profiles) {
+        if (builds.count(profile))
             continue;
-        Built &b = builds[r.scenario.profile];
+        Built &b = builds[profile];
         std::string error;
-        if (!b.source->prepare(controller, r.scenario.profile, &error)) {
+        if (!b.source->prepare(controller, profile, &error)) {
             std::cerr << error << '\n';
             return kExitUsage;
         }
@@ -424,7 +495,7 @@ int cmdTest(const Args &args)
             chart = &*b.chart;
     }
     int passed = 0, failed = 0, skipped = 0, expectations = 0;
-    if (!quiet)
+    if (!quiet && !ran.empty())
         std::cout << "kobuki-studio test: " << controller << ", " << ran.size() << " scenario"
                   << (ran.size() == 1 ? "" : "s") << '\n';
     for (size_t i = 0; i < ran.size(); ++i) {
@@ -464,6 +535,8 @@ int cmdTest(const Args &args)
             std::cout << "  " << tag << "  " << r.path << ":" << s.line << " step '" << s.id << "': " << describeStep(s)
                       << '\n'
                       << "        " << o.message << '\n';
+            if (!s.todo.empty())
+                std::cout << "        TODO: " << s.todo << '\n';
             if (o.status == StepStatus::Failed && o.failTime_s >= 0)
                 std::cout << "        at t = " << num(o.failTime_s, 2) << " s (tick " << o.failTick << "), state "
                           << o.state << (o.values.empty() ? "" : ": " + valuesText(o)) << '\n';
@@ -471,14 +544,25 @@ int cmdTest(const Args &args)
         if (!quiet)
             printCoverage(std::cout, res.coverage, chart, "  ");
     }
-    std::cout << "\n" << passed << " of " << expectations << " expectations held";
-    if (failed)
-        std::cout << ", " << failed << " failed";
-    if (skipped)
-        std::cout << ", " << skipped << " not checked";
-    std::cout << " (" << ran.size() << " scenario" << (ran.size() == 1 ? "" : "s") << ")\n";
-    std::cout << "coverage of the set:\n";
-    printCoverage(std::cout, total, chart, "  ");
+    if (!ran.empty()) {
+        std::cout << "\n" << passed << " of " << expectations << " expectations held";
+        if (failed)
+            std::cout << ", " << failed << " failed";
+        if (skipped)
+            std::cout << ", " << skipped << " not checked";
+        std::cout << " (" << ran.size() << " scenario" << (ran.size() == 1 ? "" : "s") << ")\n";
+        std::cout << "coverage of the set:\n";
+        printCoverage(std::cout, total, chart, "  ");
+    }
+    if (proposeDir) {
+        const Built &b = builds.begin()->second;
+        if (total.stateNames.empty()) {
+            total.stateNames = b.names.stateNames;
+            total.initialState = b.initialState;
+        }
+        if (!writeProposals(*proposeDir, controller, total, chart, builds.begin()->first, b.initialState))
+            return kExitUsage;
+    }
 
     bool ok = writeFile(p.get("--json"), toJson(controller, ran, total, chart), "--json");
     ok = writeFile(p.get("--junit"), toJUnit(ran, total, chart), "--junit") && ok;

@@ -8,6 +8,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -147,7 +149,7 @@ std::optional<TestStep> readStep(const json::Value &v, size_t index, json::ReadC
     if (kinds.empty()) {
         std::string hint = "a step has one of \"press\", \"release\", \"inject\", \"accel\" or \"expect\"";
         for (const auto &m : v.members) {
-            if (m.key == "id" || m.key == "after" || m.key == "at_ms")
+            if (m.key == "id" || m.key == "after" || m.key == "at_ms" || m.key == "todo")
                 continue;
             const std::string near = json::nearest(m.key, stepKeys());
             if (!near.empty()) {
@@ -183,6 +185,7 @@ std::optional<TestStep> readStep(const json::Value &v, size_t index, json::ReadC
         s.afterIndex = found;
     }
     readMs(r, "at_ms", s.at_s);
+    r.string("todo", s.todo);
 
     if (kind == "press" || kind == "release") {
         r.get(kind, false);
@@ -835,8 +838,31 @@ std::optional<ChartModel> chartModelOfGeneratedC(const std::string &cPath, const
                 return sup.leaves;
         return std::vector<int32_t>{};
     };
-    // Transitions: /* @ks:transition T9 DRIVE -> TURN, priority 1[, after(800 ms)][: comment] */
+    // Histories: static robotState_t unpausedState = DRIVE; /* @ks:history H1 unpausedState: last state of RUNNING */
     for (const std::string &line : lines) {
+        const size_t k = line.find("@ks:history ");
+        const size_t of = line.find(": last state of ");
+        const size_t eq = line.find(" = ");
+        if (k == std::string::npos || of == std::string::npos || eq == std::string::npos || eq > k)
+            continue;
+        const std::string sup = trimmed(line.substr(of + 16, line.find("*/", of) - of - 16));
+        const size_t nameStart = line.rfind(' ', eq - 1);
+        const std::string var = line.substr(nameStart + 1, eq - nameStart - 1);
+        const std::string init = trimmed(line.substr(eq + 3, line.find(';', eq) - eq - 3));
+        for (auto &s : model.superstates)
+            if (s.name == sup) {
+                s.historyVariable = var;
+                s.historyDefault = leafId(init);
+            }
+    }
+    auto isHistoryVar = [&](const std::string &name) {
+        return std::any_of(model.superstates.begin(), model.superstates.end(),
+                           [&](const ChartSuperstate &s) { return !s.historyVariable.empty() && s.historyVariable == name; });
+    };
+    // Transitions: /* @ks:transition T9 DRIVE -> TURN, priority 1[, after(800 ms)][: comment] */, then
+    // `if (COND) {` / `else if (COND) {` / `else {` / the body itself (the only way out), then the body.
+    for (size_t li = 0; li < lines.size(); ++li) {
+        const std::string &line = lines[li];
         const size_t k = line.find("@ks:transition ");
         if (k == std::string::npos)
             continue;
@@ -852,12 +878,81 @@ std::optional<ChartModel> chartModelOfGeneratedC(const std::string &cPath, const
             targetEnd = rest.find(':', arrow);
         ChartTransition t;
         t.id = rest.substr(0, sp);
-        const std::string source = trimmed(rest.substr(sp + 1, arrow - sp - 1));
-        const std::string target = trimmed(rest.substr(arrow + 4, targetEnd == std::string::npos ? std::string::npos
-                                                                                                 : targetEnd - arrow - 4));
-        t.label = source + " -> " + target;
-        t.from = leavesOf(source);
-        t.to = leavesOf(target);
+        t.source = trimmed(rest.substr(sp + 1, arrow - sp - 1));
+        t.target = trimmed(rest.substr(arrow + 4, targetEnd == std::string::npos ? std::string::npos : targetEnd - arrow - 4));
+        t.label = t.source + " -> " + t.target;
+        t.from = leavesOf(t.source);
+        t.to = leavesOf(t.target);
+        if (const size_t pr = rest.find(", priority "); pr != std::string::npos)
+            t.priority = std::atoi(rest.c_str() + pr + 11);
+        if (const size_t af = rest.find(", after("); af != std::string::npos)
+            t.after_s = std::atof(rest.c_str() + af + 8) / 1000.0;
+        t.neverFires = rest.find("(never fires") != std::string::npos;
+        size_t bodyFrom = li + 1;
+        if (!t.neverFires && li + 1 < lines.size()) {
+            const std::string next = trimmed(lines[li + 1]);
+            std::string cond;
+            for (const char *kw : {"if (", "else if ("})
+                if (next.rfind(kw, 0) == 0 && next.size() > std::strlen(kw) + 3 &&
+                    next.compare(next.size() - 3, 3, ") {") == 0)
+                    cond = next.substr(std::strlen(kw), next.size() - std::strlen(kw) - 3);
+            if (!cond.empty()) {
+                t.condition = cond;
+                t.conditionLine = int(li + 2);
+                bodyFrom = li + 2;
+            } else if (next == "else {") {
+                bodyFrom = li + 2;
+            }
+            // The guard: without the superstate test (KS_IN_X(state) && ...) and the timer (... >= Nu && ...).
+            std::string g = cond;
+            bool wrapped = false;   // codegen parenthesises a guard after a superstate test or a timer
+            if (g.rfind("KS_IN_", 0) == 0) {
+                wrapped = true;
+                const size_t close = g.find("(state)");
+                g = close == std::string::npos ? g : g.substr(close + 7);
+                g = g.rfind(" && ", 0) == 0 ? g.substr(4) : trimmed(g);
+            }
+            if (t.after_s >= 0) {
+                const size_t ge = g.find(" >= ");
+                size_t e = ge == std::string::npos ? std::string::npos : g.find_first_not_of("0123456789", ge + 4);
+                if (e != std::string::npos && g[e] == 'u') {
+                    wrapped = true;
+                    g = g.substr(e + 1);
+                    g = g.rfind(" && ", 0) == 0 ? g.substr(4) : trimmed(g);
+                }
+            }
+            g = trimmed(g);
+            if (wrapped && g.size() >= 2 && g.front() == '(' && g.back() == ')') {
+                int depth = 0;
+                size_t close = 0;
+                for (size_t i = 0; i < g.size(); ++i) {
+                    depth += g[i] == '(' ? 1 : g[i] == ')' ? -1 : 0;
+                    if (depth == 0) {
+                        close = i;
+                        break;
+                    }
+                }
+                if (close == g.size() - 1)
+                    g = g.substr(1, g.size() - 2);
+            }
+            t.guard = g;
+        }
+        // The body, up to the next anchor: `state = X;` (a leaf or a history) and `H = state;` (saved histories).
+        for (size_t b = bodyFrom; b < lines.size() && !t.neverFires; ++b) {
+            const std::string body = trimmed(lines[b]);
+            if (body.find("@ks:") != std::string::npos || body.find("/* ----") != std::string::npos)
+                break;
+            if (body.rfind("state = ", 0) == 0 && body.back() == ';') {
+                const std::string v = trimmed(body.substr(8, body.size() - 9));
+                if (isHistoryVar(v))
+                    t.targetHistory = v;
+                else
+                    t.targetLeaf = leafId(v);
+            } else if (const size_t eqs = body.find(" = state;"); eqs != std::string::npos &&
+                                                                   isHistoryVar(body.substr(0, eqs))) {
+                t.savesHistory.push_back(body.substr(0, eqs));
+            }
+        }
         model.transitions.push_back(std::move(t));
     }
     if (model.transitions.empty())

@@ -3,6 +3,7 @@
 // expected time, bad input exits 2 with file:line, and the reports (JSON, JUnit) carry the same facts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -206,6 +207,90 @@ TEST_F(TestCli, BadInputExitsTwoWithFileLineField)
     EXPECT_EQ(r.exit, 2) << r.out;
     r = run("test '" + kTemplate + "' '" + (m_dir / "missing.json").string() + "'");
     EXPECT_EQ(r.exit, 2) << r.out;
+}
+
+std::vector<fs::path> scenarioFiles(const fs::path &dir)
+{
+    std::vector<fs::path> out;
+    for (const auto &e : fs::directory_iterator(dir))
+        if (e.path().string().size() > 14 && e.path().string().rfind(".scenario.json") == e.path().string().size() - 14)
+            out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string quoted(const std::vector<fs::path> &files)
+{
+    std::string s;
+    for (const auto &f : files)
+        s += " '" + f.string() + "'";
+    return s;
+}
+
+TEST_F(TestCli, ProposedSkeletonsForTheTemplateChartLoadAndRaiseItsCoverage)
+{
+    const std::string chart = kSrc + "/resources/charts/template.scxml";
+    // No scenarios at all: nothing is covered, so every state but INITIAL and the transitions no path takes.
+    const fs::path dir = m_dir / "proposed";
+    Result r = run("test '" + chart + "' --propose '" + dir.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    const auto files = scenarioFiles(dir);
+    ASSERT_EQ(files.size(), 7u) << r.out;
+    EXPECT_NE(r.out.find("reach-PAUSE_WAIT_BUTTON_RELEASE.scenario.json: reach PAUSE_WAIT_BUTTON_RELEASE via T4 T6 T7 T8"),
+              std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(1 todo)"), std::string::npos) << "T9's guard reads netDistance:\n" << r.out;
+    // They load and run: every expectation holds and the chart is covered.
+    const fs::path json = m_dir / "r.json";
+    r = run("test '" + chart + "'" + quoted(files) + " --json '" + json.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    EXPECT_NE(r.out.find("TODO: T9 (DRIVE -> TURN) needs abs(netDistance"), std::string::npos) << r.out;
+    Value v = parseJson(json);
+    EXPECT_EQ(v.find("failed")->number, 0);
+    EXPECT_EQ(v.find("coverage")->find("states_percent")->number, 100);
+    EXPECT_EQ(v.find("coverage")->find("transitions_percent")->number, 100);
+
+    // After the bundled square: the skeletons fill exactly what it left out.
+    const fs::path base = m_dir / "base.json", dir2 = m_dir / "after-square";
+    const std::string square = " '" + kScenarios + "template-square.scenario.json'";
+    r = run("test '" + chart + "'" + square + " --json '" + base.string() + "' --propose '" + dir2.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    const Value b = parseJson(base);
+    const double statesBefore = b.find("coverage")->find("states_percent")->number;
+    const double transitionsBefore = b.find("coverage")->find("transitions_percent")->number;
+    ASSERT_LT(transitionsBefore, 100) << "the square alone never pauses";
+    const auto more = scenarioFiles(dir2);
+    ASSERT_FALSE(more.empty()) << r.out;
+    EXPECT_LT(more.size(), files.size()) << "fewer gaps after the square";
+    r = run("test '" + chart + "'" + square + quoted(more) + " --json '" + json.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    v = parseJson(json);
+    EXPECT_GE(v.find("coverage")->find("states_percent")->number, statesBefore);
+    EXPECT_EQ(v.find("coverage")->find("states_percent")->number, 100);
+    EXPECT_GT(v.find("coverage")->find("transitions_percent")->number, transitionsBefore);
+    EXPECT_EQ(v.find("coverage")->find("transitions_percent")->number, 100);
+
+    // Proposing again into the same folder keeps what is there (the student may have edited it).
+    std::ofstream(files[0], std::ios::app) << " ";
+    const std::string edited = readFile(files[0]);
+    r = run("test '" + chart + "' --propose '" + dir.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    EXPECT_EQ(readFile(files[0]), edited);
+    EXPECT_EQ(scenarioFiles(dir).size(), 14u) << "new ones beside the old, as NAME-2.scenario.json";
+}
+
+TEST_F(TestCli, ProposeForHandWrittenCSaysWhatItCanAndCannotKnow)
+{
+    const fs::path dir = m_dir / "proposed";
+    const Result r = run("test '" + kTemplate + "' --propose '" + dir.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    EXPECT_NE(r.out.find("is hand-written C: without a chart its transitions are not known"), std::string::npos) << r.out;
+    const auto files = scenarioFiles(dir);
+    EXPECT_EQ(files.size(), 5u) << "the enum's six states but INITIAL:\n" << r.out;
+    for (const auto &f : files) {
+        const Value v = parseJson(f);
+        ASSERT_EQ(v.find("steps")->items.size(), 1u);
+        EXPECT_TRUE(v.find("steps")->items[0].find("todo"));
+    }
 }
 
 TEST_F(TestCli, HelpIsListed)

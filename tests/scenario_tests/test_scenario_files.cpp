@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "ks/sim/debug/state_probe.h"
+#include "ks/sim/scenario_propose.h"
 #include "ks/sim/scenario_test.h"
 
 namespace fs = std::filesystem;
@@ -311,6 +313,175 @@ TEST(ScenarioChartModel, ReadsSuperstatesAndTransitionsFromTheGeneratedAnchors)
     cov.changes[{4, 5}] = 2;   // DRIVE -> TURN
     const TransitionCoverage tc = transitionCoverage(cov, *model);
     EXPECT_EQ(tc.takenCount(), 1u);
+}
+
+} // namespace
+
+namespace {
+
+const ChartTransition *transition(const ChartModel &m, const std::string &id)
+{
+    for (const auto &t : m.transitions)
+        if (t.id == id)
+            return &t;
+    return nullptr;
+}
+
+TEST(ScenarioChartModel, ReadsGuardsTimersTargetsAndHistoriesFromTheGeneratedC)
+{
+    const std::string c = kSrc + "/tests/editor/golden/template.c";
+    const auto names = debug::stateNamesOfFile(c);
+    const auto model = chartModelOfGeneratedC(c, names);
+    ASSERT_TRUE(model);
+    EXPECT_EQ(model->superstates[0].historyVariable, "unpausedState");
+    EXPECT_EQ(debug::stateName(model->superstates[0].historyDefault, names), "DRIVE");
+    const ChartTransition *t8 = transition(*model, "T8"), *t7 = transition(*model, "T7"), *t4 = transition(*model, "T4"),
+                          *t9 = transition(*model, "T9");
+    ASSERT_TRUE(t8 && t7 && t4 && t9);
+    EXPECT_EQ(t8->source, "RUNNING");
+    EXPECT_EQ(t8->guard, "sensors.buttons.B0") << "the superstate test is not part of the guard";
+    EXPECT_EQ(t8->condition, "KS_IN_RUNNING(state) && (sensors.buttons.B0)");
+    EXPECT_GT(t8->conditionLine, 0);
+    EXPECT_EQ(t8->savesHistory, std::vector<std::string>{"unpausedState"});
+    EXPECT_EQ(debug::stateName(t8->targetLeaf, names), "PAUSE_WAIT_BUTTON_RELEASE");
+    EXPECT_EQ(t7->guard, "!sensors.buttons.B0");
+    EXPECT_EQ(t7->targetHistory, "unpausedState");
+    EXPECT_EQ(t7->targetLeaf, -1);
+    EXPECT_EQ(t4->guard, "") << "INITIAL's only way out has no condition";
+    EXPECT_EQ(t4->condition, "");
+    EXPECT_EQ(debug::stateName(t4->targetLeaf, names), "UNPAUSE_WAIT_BUTTON_PRESS");
+    EXPECT_EQ(t9->guard, "abs(netDistance - distanceAtManeuverStart) >= SIDE_LENGTH_MM");
+
+    const std::string pr = kSrc + "/tests/editor/golden/pause_resume.c";
+    const auto prNames = debug::stateNamesOfFile(pr);
+    const auto prModel = chartModelOfGeneratedC(pr, prNames);
+    ASSERT_TRUE(prModel);
+    const ChartTransition *backUp = transition(*prModel, "T7"), *giveUp = transition(*prModel, "T9");
+    ASSERT_TRUE(backUp && giveUp);
+    EXPECT_DOUBLE_EQ(backUp->after_s, 0.8);
+    EXPECT_EQ(backUp->guard, "") << "an after(800 ms) timer alone is no guard";
+    EXPECT_EQ(backUp->condition, "timeInState_ms >= 800u");
+    EXPECT_DOUBLE_EQ(giveUp->after_s, 3.0);
+    EXPECT_EQ(giveUp->priority, 2);
+}
+
+TEST(ScenarioPropose, ReadsTheInputsAGuardNeeds)
+{
+    GuardInputs g = inputsForGuard("sensors.buttons.B0");
+    EXPECT_TRUE(g.known);
+    EXPECT_EQ(g.press, std::vector<int>{0});
+    g = inputsForGuard("!(sensors.buttons.B2)");
+    EXPECT_TRUE(g.known);
+    EXPECT_EQ(g.release, std::vector<int>{2});
+    g = inputsForGuard("sensors.bumps_wheelDrops.bumpLeft || sensors.bumps_wheelDrops.bumpCenter");
+    ASSERT_TRUE(g.known);
+    ASSERT_EQ(g.inject.size(), 1u) << "the first alternative is enough";
+    EXPECT_EQ(g.inject[0], InjectKind::BumpLeft);
+    g = inputsForGuard("(sensors.cliffRight == true) && sensors.buttons.B1 && !sensors.bumps_wheelDrops.wheeldropLeft");
+    ASSERT_TRUE(g.known);
+    EXPECT_EQ(g.inject, std::vector<InjectKind>{InjectKind::CliffRight});
+    EXPECT_EQ(g.press, std::vector<int>{1});
+    // Not inputs a scenario sets: not known (the skeleton marks it todo), never a guess.
+    EXPECT_FALSE(inputsForGuard("abs(netAngle - angleAtTurnStart) >= TURN_AWAY_DEG").known);
+    EXPECT_FALSE(inputsForGuard("sensors.buttons.B0 && turns > 3").known);
+    EXPECT_FALSE(inputsForGuard("sensors.buttons.B0 && !sensors.buttons.B0").known);
+    EXPECT_FALSE(inputsForGuard("sensors.buttons.B0 == 2").known);
+    // An alternative that is understood wins over one that is not.
+    g = inputsForGuard("netAngle > 80 || sensors.bumps_wheelDrops.bumpRight");
+    ASSERT_TRUE(g.known);
+    EXPECT_EQ(g.inject, std::vector<InjectKind>{InjectKind::BumpRight});
+}
+
+TEST(ScenarioPropose, ShortestPathsOverTheTemplateChartGiveLoadableSkeletons)
+{
+    const std::string c = kSrc + "/tests/editor/golden/template.c";
+    const auto names = debug::stateNamesOfFile(c);
+    const auto model = chartModelOfGeneratedC(c, names);
+    ASSERT_TRUE(model);
+    ProposeOptions o;
+    o.stateNames = names;
+    o.initialState = initialStateOf(c, names);
+    ASSERT_EQ(debug::stateName(o.initialState, names), "INITIAL");
+    Coverage none;
+    none.stateNames = names;
+    const ProposeResult r = proposeScenarios(*model, none, o);
+    EXPECT_TRUE(r.unreachable.empty());
+    std::map<std::string, std::vector<std::string>> paths;
+    for (const auto &p : r.scenarios)
+        paths[p.name] = p.path;
+    // Every state but the initial one, then the transitions no path took.
+    EXPECT_EQ(paths.size(), 7u);
+    EXPECT_EQ(paths["reach-UNPAUSE_WAIT_BUTTON_PRESS"], (std::vector<std::string>{"T4"}));
+    EXPECT_EQ(paths["reach-DRIVE"], (std::vector<std::string>{"T4", "T6", "T7"})) << "the history's default";
+    EXPECT_EQ(paths["reach-PAUSE_WAIT_BUTTON_RELEASE"], (std::vector<std::string>{"T4", "T6", "T7", "T8"}));
+    EXPECT_EQ(paths["take-T5"], (std::vector<std::string>{"T4", "T6", "T7", "T8", "T5"}));
+    EXPECT_EQ(paths["take-T10"], (std::vector<std::string>{"T4", "T6", "T7", "T9", "T10"}));
+    EXPECT_FALSE(paths.count("reach-INITIAL")) << "every run enters the initial state";
+    debug::ExprOptions exprNames;
+    exprNames.stateNames = names;
+    for (const auto &p : r.scenarios) {
+        Diagnostics d;
+        const auto sc = parseTestScenario(p.json, p.name + ".scenario.json", d);
+        ASSERT_TRUE(sc) << p.json << (d.empty() ? "" : d[0].format());
+        EXPECT_EQ(sc->name, p.name);
+        EXPECT_TRUE(checkConditions(*sc, exprNames, d)) << p.json;
+        int todos = 0;
+        for (const auto &s : sc->steps)
+            todos += !s.todo.empty();
+        EXPECT_EQ(todos, p.todos) << p.json;
+        EXPECT_EQ(sc->steps.back().condition.rfind("state == ", 0), 0u) << "a path ends on its goal";
+    }
+    // reach-PAUSE_WAIT_BUTTON_RELEASE: press B0, release it, press again; no guesses.
+    for (const auto &p : r.scenarios) {
+        if (p.name != "reach-PAUSE_WAIT_BUTTON_RELEASE")
+            continue;
+        {
+            EXPECT_EQ(p.todos, 0);
+            Diagnostics d;
+            const auto sc = parseTestScenario(p.json, "x.json", d);
+            ASSERT_TRUE(sc);
+            std::string kinds;
+            for (const auto &s : sc->steps)
+                kinds += s.kind == StepKind::Press ? "P" : s.kind == StepKind::Release ? "R" : "e";
+            EXPECT_EQ(kinds, "ePeRePe");
+        }
+    }
+    // The square's guards read netDistance and netAngle: marked todo.
+    for (const auto &p : r.scenarios) {
+        if (p.name == "take-T10") {
+            EXPECT_EQ(p.todos, 2);
+        }
+    }
+
+    // Everything covered: nothing to propose.
+    Coverage all = none;
+    for (size_t i = 0; i < names.size(); ++i)
+        all.entered[int32_t(i)] = 1;
+    for (const auto &t : model->transitions)
+        all.changes[{t.from[0], t.to[0]}] = 1;
+    const ProposeResult full = proposeScenarios(*model, all, o);
+    EXPECT_TRUE(full.scenarios.empty()) << full.scenarios.size() << " proposed, first " << full.scenarios[0].name;
+}
+
+TEST(ScenarioPropose, HandWrittenCGetsOneTodoExpectationPerNeverEnteredState)
+{
+    const std::string c = kSrc + "/resources/controllers/template.c";
+    const auto names = debug::stateNamesOfFile(c);
+    ProposeOptions o;
+    o.stateNames = names;
+    o.initialState = initialStateOf(c, names);
+    Coverage cov;
+    cov.stateNames = names;
+    cov.entered[o.initialState] = 1;
+    const ProposeResult r = proposeForStates(cov, o);
+    ASSERT_EQ(r.scenarios.size(), names.size() - 1);
+    for (const auto &p : r.scenarios) {
+        Diagnostics d;
+        const auto sc = parseTestScenario(p.json, "x.json", d);
+        ASSERT_TRUE(sc) << p.json;
+        ASSERT_EQ(sc->steps.size(), 1u);
+        EXPECT_NE(sc->steps[0].todo.find("hand-written C"), std::string::npos);
+    }
 }
 
 } // namespace

@@ -48,6 +48,11 @@ struct TestStep {
     int conditionLine = 0, conditionColumn = 0;
     ExpectMode mode = ExpectMode::Within;
     double window_s = -1.0;  ///< within: the time allowed; always/never: the window; < 0 = until the end
+    /**
+     * Any step: what is left for the student to write ("todo" in the file; `test --propose` marks
+     * the expectations whose inputs it could not infer). Printed with the step's result.
+     */
+    std::string todo;
 };
 
 /** A scenario file (*.scenario.json), format version 1. */
@@ -143,6 +148,8 @@ int32_t initialStateOf(const std::string &sourcePath, const std::vector<std::str
 struct ChartSuperstate {
     std::string name;
     std::vector<int32_t> leaves;
+    std::string historyVariable;     ///< its history's C variable ("unpausedState"), "" = none
+    int32_t historyDefault = -1;     ///< the leaf the history holds before the superstate was left
 };
 
 /** One transition of a generated chart, from its `@ks:transition` anchor. */
@@ -151,6 +158,21 @@ struct ChartTransition {
     std::string label;              ///< "DRIVE -> TURN", "UNPAUSE_WAIT_BUTTON_RELEASE -> history of RUNNING"
     std::vector<int32_t> from;      ///< leaf state ids it leaves (a superstate: every leaf inside)
     std::vector<int32_t> to;        ///< leaf state ids it may enter (history or superstate: every leaf inside)
+    std::string source, target;     ///< as the anchor names them ("RUNNING", "history of RUNNING")
+    int priority = 1;
+    double after_s = -1.0;          ///< its after(N ms) timer, s; < 0 none
+    /**
+     * The guard as the generated C tests it (the chart's guard, without the state test and the
+     * timer); "" when the transition has none.
+     */
+    std::string guard;
+    /** The whole condition of its `if` (state test, timer and guard); "" = none (an else or the only way out). */
+    std::string condition;
+    int conditionLine = 0;          ///< 1-based line of that `if` in the generated C; 0 none
+    bool neverFires = false;        ///< an earlier transition of the state has no guard
+    int32_t targetLeaf = -1;        ///< the leaf its body sets (`state = DRIVE;`), -1 = a history (targetHistory)
+    std::string targetHistory;      ///< the history variable its body sets the state from, "" none
+    std::vector<std::string> savesHistory;   ///< history variables its body saves (`unpausedState = state;`)
 };
 
 /** The states and transitions of a chart as its generated C names them (docs/statecharts.md anchors). */
