@@ -462,17 +462,8 @@ void MainWindow::onSaveChartAsAction()
 
 bool MainWindow::importC(const QString &cPath)
 {
-    QString text;
-    {
-        QByteArray bytes;
-        QString error;
-        if (!readFileBytes(cPath, &bytes, &error)) {
-            m_warn(tr("Import C"), error);
-            return false;
-        }
-        text = QString::fromUtf8(bytes);
-    }
-    const ks::codegen::ImportResult result = ks::codegen::importTemplateC(text, cPath);
+    // The same import as `codegen --import` (reads the file; a refusal names file:line and why).
+    const ks::codegen::ImportResult result = ks::codegen::importCFile(cPath);
     if (!result.ok) {
         QStringList lines;
         for (const auto &d : result.diagnostics)

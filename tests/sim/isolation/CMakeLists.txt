@@ -3,8 +3,10 @@ ks_add_gtest(test_sim_isolation SOURCES test_isolation.cpp test_debug_worker.cpp
              test_sandbox.cpp LIBS ks::sim)
 add_dependencies(test_sim_isolation ks-sim-worker)
 # A robot log replayed into a controller in the worker (RunSpec::inputRows).
+# ... and, through the real binary, `kobuki-studio replay LOG CHART.scxml`.
 ks_add_gtest(test_sim_log_replay SOURCES test_log_replay.cpp LIBS ks::sim)
-add_dependencies(test_sim_log_replay ks-sim-worker)
+add_dependencies(test_sim_log_replay ks-sim-worker kobuki-studio)
+target_compile_definitions(test_sim_log_replay PRIVATE KS_TEST_STUDIO_BIN="$<TARGET_FILE:kobuki-studio>")
 
 # Scenario tests: the real binary, its exit code and its output.
 set(ks_faults ${PROJECT_SOURCE_DIR}/tests/fixtures/controllers/faults)

@@ -1,6 +1,6 @@
 // A robot log replayed into a controller in ks-sim-worker (RunSpec::inputRows): identical for the
 // same controller, diverging at the expected tick for an edited one, a crash reported, the IDE's
-// InteractiveRun path, and the replay speed.
+// InteractiveRun path, the replay speed, and `kobuki-studio replay LOG CHART.scxml` (the chart's generated C).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+
+#include <sys/wait.h>
 
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/robot_log.h"
@@ -228,4 +230,49 @@ TEST(LogReplay, ReplaySpeedOfATenMinuteLog)
     std::printf("[ figures  ] replay of a 10-minute log (7500 calls, %zu bytes): worker %.3f s "
                 "(%.0f ticks/s, %.0fx real time); with parse + compile %.2f s\n", bytes.size(),
                 r.outcome.wall_s, 7500 / r.outcome.wall_s, 600.0 / r.outcome.wall_s, total);
+}
+
+namespace {
+
+/** Runs `kobuki-studio ARGS` (stdout and stderr to one file) and returns its exit code and output. */
+int studio(const std::string &args, const fs::path &outFile, std::string *out)
+{
+    const std::string cmd = std::string("'") + KS_TEST_STUDIO_BIN + "' " + args + " >'" + outFile.string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    *out = readText(outFile);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+} // namespace
+
+TEST(LogReplay, TheCliReplaysALogIntoAStatechartThroughItsGeneratedC)
+{
+    // The robot ran the hand-written template; the course's chart of the same controller must
+    // reproduce its every output, and the chart with a 200 mm side must diverge (exit 1).
+    const std::vector<TraceRow> run = robotRun();
+    TempFolder dir;
+    const std::vector<uint8_t> bytes = logOf(run);
+    const fs::path log = dir.path() / "robot.kslog";
+    std::ofstream(log, std::ios::binary).write(reinterpret_cast<const char *>(bytes.data()), std::streamsize(bytes.size()));
+    const fs::path chart = kSource / "resources/charts/template.scxml";
+    std::string out;
+    int rc = studio("replay '" + log.string() + "' '" + chart.string() + "'", dir.path() / "out1.txt", &out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("identical"), std::string::npos) << out;
+
+    const std::string text = readText(chart);
+    const std::string from = "<data id=\"SIDE_LENGTH_MM\" expr=\"250\"";
+    ASSERT_NE(text.find(from), std::string::npos) << "the template chart's side constant moved";
+    const fs::path edited = dir.write("edited/template.scxml", replaced(text, from, "<data id=\"SIDE_LENGTH_MM\" expr=\"200\""));
+    rc = studio("replay '" + log.string() + "' '" + edited.string() + "'", dir.path() / "out2.txt", &out);
+    EXPECT_EQ(rc, 1) << "the edited chart must diverge:\n" << out;
+    EXPECT_NE(out.find("diverged at tick"), std::string::npos) << out;
+
+    // A chart with an error is refused with its file:line, exit 2.
+    const fs::path broken = dir.write("broken/broken.scxml",
+                                      "<scxml xmlns=\"http://www.w3.org/2005/07/scxml\" initial=\"A\">\n"
+                                      "  <state id=\"A\">\n    <transition target=\"GONE\"/>\n  </state>\n</scxml>\n");
+    rc = studio("replay '" + log.string() + "' '" + broken.string() + "'", dir.path() / "out3.txt", &out);
+    EXPECT_EQ(rc, 2) << out;
+    EXPECT_NE(out.find("broken.scxml:3"), std::string::npos) << "the refusal names the chart's line:\n" << out;
 }
