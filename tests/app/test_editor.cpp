@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QImage>
 #include <QRegularExpression>
 
 using namespace ks::editor;
@@ -53,6 +55,95 @@ TEST(CodeEditor, CompilerMarkersCarryTheirMessageForTheHover)
     editor.setMarkers({});
     EXPECT_TRUE(editor.markerMessage(2).isEmpty()) << "clearing the markers left a message behind";
     EXPECT_EQ(editor.markersAtLine(1), 0u) << "clearing the markers left a margin marker";
+}
+
+namespace {
+/** The editor as painted: the marker-margin cell and a text-area pixel of a 1-based line. */
+struct Painted {
+    QImage image;
+    int marginLeft = 0, marginWidth = 0, lineHeight = 0;
+    std::vector<int> lineTop;   // y of each line's top
+    explicit Painted(CodeEditor &editor)
+    {
+        image = editor.viewport()->grab().toImage();
+        marginLeft = editor.marginWidth(0);
+        marginWidth = editor.marginWidth(1);
+        lineHeight = int(editor.SendScintilla(QsciScintilla::SCI_TEXTHEIGHT, 0));
+        for (int l = 0; l < editor.lines(); ++l)
+            lineTop.push_back(int(editor.SendScintilla(QsciScintilla::SCI_POINTYFROMPOSITION, 0,
+                                                       editor.positionFromLineIndex(l, 0))));
+    }
+    QRect cell(int line) const { return QRect(marginLeft, lineTop[size_t(line - 1)], marginWidth, lineHeight); }
+    /** The lightest pixel in a 3x3 patch at the cell's centre (a cross is white there, a dot is not). */
+    int centreLightness(int line) const
+    {
+        const QPoint c = cell(line).center();
+        int best = 0;
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                best = std::max(best, QColor(image.pixel(c + QPoint(dx, dy))).lightness());
+        return best;
+    }
+    int redPixels(int line) const
+    {
+        int n = 0;
+        const QRect r = cell(line);
+        for (int y = r.top(); y <= r.bottom(); ++y)
+            for (int x = r.left(); x <= r.right(); ++x) {
+                const QColor c(image.pixel(x, y));
+                n += c.red() > 150 && c.green() < 90 && c.blue() < 90;
+            }
+        return n;
+    }
+    QColor textBackground(int line) const { return QColor(image.pixel(image.width() - 30, lineTop[size_t(line - 1)] + lineHeight / 2)); }
+};
+} // namespace
+
+// #17: the red dot of a compile error looked like a breakpoint (every IDE draws breakpoints so).
+TEST(CodeEditor, ACompileErrorDoesNotLookLikeABreakpoint)
+{
+    ks::app::test::ensureApp();
+    CodeEditor editor;
+    editor.resize(500, 220);
+    editor.setText("int a;\nint b = ;\nint c;\nint d;\nint e;\n");
+    editor.setCursorPosition(4, 0);
+    editor.setMarkers({{2, 9, true, "expected expression before ';' token"}});
+    editor.toggleBreakpoint(4);
+    editor.show();
+    QApplication::processEvents();
+    const long errorSymbol = editor.SendScintilla(QsciScintilla::SCI_MARKERSYMBOLDEFINED, editor.errorMarkerNumber());
+    EXPECT_NE(errorSymbol, long(QsciScintilla::SC_MARK_CIRCLE)) << "a compile error is drawn as a dot";
+    EXPECT_NE(errorSymbol, editor.SendScintilla(QsciScintilla::SCI_MARKERSYMBOLDEFINED, editor.breakpointMarkerNumber()));
+    const Painted p(editor);
+    EXPECT_GT(p.redPixels(2), 20) << "the error symbol is red";
+    EXPECT_GT(p.centreLightness(2), 200) << "the error symbol has a white cross at its centre (not a filled dot)";
+    EXPECT_LT(p.centreLightness(4), 200) << "control: the breakpoint arrow is solid at its centre";
+    // The whole error line is tinted, the line below is not.
+    const QColor tinted = p.textBackground(2), plain = p.textBackground(3);
+    EXPECT_GT(tinted.red() - tinted.green(), 15) << "the error line has no red tint";
+    EXPECT_LT(std::abs(plain.red() - plain.green()), 10);
+}
+
+TEST(CodeEditor, EditingAMarkedLineRemovesItsMarkerAndTheOthersFollowTheirLines)
+{
+    ks::app::test::ensureApp();
+    CodeEditor editor;
+    editor.setText("int a;\nint b = ;\nint c;\nint d\nint e;\n");
+    editor.setMarkers({{2, 9, true, "expected expression before ';' token"}, {4, 6, true, "expected ';'"}});
+    const unsigned errorBit = 1u << editor.errorMarkerNumber();
+    // A line added above: both messages move down with their lines.
+    editor.insertAt("// header\n", 0, 0);
+    EXPECT_TRUE(editor.markerMessage(2).isEmpty()) << "the message stayed on the old line number";
+    EXPECT_EQ(editor.markerMessage(3), QString("error: expected expression before ';' token"));
+    EXPECT_EQ(editor.markerMessage(5), QString("error: expected ';'"));
+    // The student fixes line 3 (was 2): its marker goes at once, line 5's stays.
+    editor.insertAt("1", 2, 8);
+    EXPECT_EQ(editor.text(2), QString("int b = 1;\n"));
+    EXPECT_TRUE(editor.markerMessage(3).isEmpty()) << "the fixed line still shows its error";
+    EXPECT_EQ(editor.markersAtLine(2) & errorBit, 0u) << "the fixed line keeps its margin marker";
+    EXPECT_EQ(editor.markers().size(), 1);
+    EXPECT_NE(editor.markersAtLine(4) & errorBit, 0u);
+    EXPECT_EQ(editor.markerMessage(5), QString("error: expected ';'"));
 }
 
 TEST(CodeEditor, ActivatingADiagnosticJumpsToItsLine)

@@ -4,6 +4,9 @@
 #include "code/course_api.h"
 
 #include <QFontDatabase>
+#include <QImage>
+#include <QPainter>
+#include <QPainterPath>
 #include <QToolTip>
 
 #include <Qsci/qscilexercpp.h>
@@ -13,6 +16,40 @@ namespace {
 constexpr int kNumberMargin = 0;
 constexpr int kMarkerMargin = 1;
 constexpr int kFoldMargin = 2;
+
+/** The margin symbols of compiler messages: shapes no breakpoint uses. */
+QImage errorSymbol()
+{
+    QImage im(14, 14, QImage::Format_ARGB32_Premultiplied);
+    im.fill(Qt::transparent);
+    QPainter p(&im);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(200, 30, 30));
+    p.drawRoundedRect(QRectF(0.5, 0.5, 13, 13), 2, 2);
+    p.setPen(QPen(Qt::white, 2.2, Qt::SolidLine, Qt::RoundCap));
+    p.drawLine(QPointF(4, 4), QPointF(10, 10));
+    p.drawLine(QPointF(10, 4), QPointF(4, 10));
+    return im;
+}
+
+QImage warningSymbol()
+{
+    QImage im(14, 14, QImage::Format_ARGB32_Premultiplied);
+    im.fill(Qt::transparent);
+    QPainter p(&im);
+    p.setRenderHint(QPainter::Antialiasing);
+    QPainterPath triangle;
+    triangle.moveTo(7, 0.5);
+    triangle.lineTo(13.5, 13.5);
+    triangle.lineTo(0.5, 13.5);
+    triangle.closeSubpath();
+    p.fillPath(triangle, QColor(235, 170, 0));
+    p.setPen(QPen(QColor(60, 40, 0), 2, Qt::SolidLine, Qt::RoundCap));
+    p.drawLine(QPointF(7, 5), QPointF(7, 9));
+    p.drawPoint(QPointF(7, 11.5));
+    return im;
+}
 } // namespace
 
 CodeEditor::CodeEditor(QWidget *parent) : QsciScintilla(parent)
@@ -40,12 +77,10 @@ CodeEditor::CodeEditor(QWidget *parent) : QsciScintilla(parent)
     setMarginSensitivity(kMarkerMargin, true);
     setFolding(QsciScintilla::BoxedTreeFoldStyle, kFoldMargin);
 
-    m_errorMarker = markerDefine(QsciScintilla::Circle);
-    setMarkerBackgroundColor(QColor(220, 40, 40), m_errorMarker);
-    setMarkerForegroundColor(QColor(120, 0, 0), m_errorMarker);
-    m_warningMarker = markerDefine(QsciScintilla::Circle);
-    setMarkerBackgroundColor(QColor(240, 180, 0), m_warningMarker);
-    setMarkerForegroundColor(QColor(120, 80, 0), m_warningMarker);
+    m_errorMarker = markerDefine(errorSymbol());
+    m_warningMarker = markerDefine(warningSymbol());
+    m_errorBackground = markerDefine(QsciScintilla::Background);
+    setMarkerBackgroundColor(QColor(255, 226, 226), m_errorBackground);
     m_breakpointMarker = markerDefine(QsciScintilla::RightArrow);
     setMarkerBackgroundColor(QColor(180, 0, 120), m_breakpointMarker);
     m_debugMarker = markerDefine(QsciScintilla::Rectangle);
@@ -77,6 +112,10 @@ CodeEditor::CodeEditor(QWidget *parent) : QsciScintilla(parent)
     connect(this, &QsciScintillaBase::SCN_DWELLSTART, this, &CodeEditor::onDwellStart);
     connect(this, &QsciScintillaBase::SCN_DWELLEND, this, [] { QToolTip::hideText(); });
     connect(this, &QsciScintilla::marginClicked, this, &CodeEditor::onMarginClicked);
+    connect(this, &QsciScintillaBase::SCN_MODIFIED, this,
+            [this](int position, int type, const char *, int, int, int, int, int, int, int) {
+                onTextModified(position, type);
+            });
 }
 
 CodeEditor::~CodeEditor() = default;
@@ -85,14 +124,19 @@ void CodeEditor::setMarkers(const QList<CodeMarker> &markers)
 {
     markerDeleteAll(m_errorMarker);
     markerDeleteAll(m_warningMarker);
+    markerDeleteAll(m_errorBackground);
     clearIndicatorRange(0, 0, lines(), 0, m_errorIndicator);
     clearIndicatorRange(0, 0, lines(), 0, m_warningIndicator);
     m_markers = markers;
+    m_markerHandles.clear();
     for (const CodeMarker &m : markers) {
+        m_markerHandles.push_back(-1);
         if (m.line < 1 || m.line > lines())
             continue;
         const int line0 = m.line - 1;
-        markerAdd(line0, m.error ? m_errorMarker : m_warningMarker);
+        m_markerHandles.back() = markerAdd(line0, m.error ? m_errorMarker : m_warningMarker);
+        if (m.error)
+            markerAdd(line0, m_errorBackground);
         const int len = lineLength(line0);
         int from = m.column > 0 ? m.column - 1 : 0;
         if (from >= len)
@@ -109,6 +153,37 @@ void CodeEditor::setMarkers(const QList<CodeMarker> &markers)
         }
         fillIndicatorRange(line0, from, line0, to, m.error ? m_errorIndicator : m_warningIndicator);
     }
+}
+
+void CodeEditor::onTextModified(int position, int modificationType)
+{
+    if (!(modificationType & (SC_MOD_INSERTTEXT | SC_MOD_DELETETEXT)) || m_markers.isEmpty())
+        return;
+    // Markers follow their lines through Scintilla's handles.
+    for (int i = 0; i < m_markers.size(); ++i)
+        if (m_markerHandles[i] >= 0)
+            m_markers[i].line = markerLine(m_markerHandles[i]) + 1;
+    int line0 = 0, index = 0;
+    lineIndexFromPosition(position, &line0, &index);
+    clearMarkedLine(line0);
+}
+
+void CodeEditor::clearMarkedLine(int line0)
+{
+    bool any = false;
+    for (int i = m_markers.size() - 1; i >= 0; --i) {
+        if (m_markerHandles[i] < 0 || m_markers[i].line != line0 + 1)
+            continue;
+        markerDeleteHandle(m_markerHandles[i]);
+        m_markers.removeAt(i);
+        m_markerHandles.removeAt(i);
+        any = true;
+    }
+    if (!any)
+        return;
+    markerDelete(line0, m_errorBackground);
+    clearIndicatorRange(line0, 0, line0, lineLength(line0), m_errorIndicator);
+    clearIndicatorRange(line0, 0, line0, lineLength(line0), m_warningIndicator);
 }
 
 QString CodeEditor::markerMessage(int line) const

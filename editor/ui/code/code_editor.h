@@ -31,7 +31,12 @@ public:
     explicit CodeEditor(QWidget *parent = nullptr);
     ~CodeEditor() override;
 
-    /** Replaces all compiler markers (an empty list clears them). */
+    /**
+     * Replaces all compiler markers (an empty list clears them). An error is a red square with a
+     * white cross plus a pale red line and a squiggle (never a red dot: that is what students know as
+     * a breakpoint); a warning an amber triangle. Markers move with the text; editing a marked line
+     * removes that line's markers (the next build says whether the fix worked).
+     */
     void setMarkers(const QList<CodeMarker> &markers);
     QList<CodeMarker> markers() const { return m_markers; }
     /** Messages of the markers on a 1-based line, joined by newlines; empty if none. */
@@ -41,6 +46,11 @@ public:
     void goToLine(int line, int column = 1);
     /** 1-based line of the cursor. */
     int currentLine() const;
+
+    /** The marker numbers of the error and warning symbols (for QScintilla's SCI_MARKER* calls). */
+    int errorMarkerNumber() const { return m_errorMarker; }
+    int warningMarkerNumber() const { return m_warningMarker; }
+    int breakpointMarkerNumber() const { return m_breakpointMarker; }
 
     /** Breakpoint lines (1-based) toggled with F9 or a margin click; the debugger reads them. */
     QSet<int> breakpoints() const { return m_breakpoints; }
@@ -59,13 +69,18 @@ signals:
 private:
     void onDwellStart(int position, int x, int y);
     void onMarginClicked(int margin, int line, Qt::KeyboardModifiers modifiers);
+    /** After an edit: markers follow their lines; the edited line's compiler markers go. */
+    void onTextModified(int position, int modificationType);
+    void clearMarkedLine(int line0);
 
     QsciLexerCPP *m_lexer = nullptr;
     QsciAbstractAPIs *m_apis = nullptr;
     QList<CodeMarker> m_markers;
+    QList<int> m_markerHandles;   ///< Scintilla handle of each m_markers entry (follows edits), -1 = off-file
     QSet<int> m_breakpoints;
     int m_errorMarker = -1;
     int m_warningMarker = -1;
+    int m_errorBackground = -1;
     int m_breakpointMarker = -1;
     int m_debugMarker = -1;
     int m_executionMarker = -1;
