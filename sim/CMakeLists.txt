@@ -10,6 +10,7 @@ add_library(ks_sim STATIC
   src/json.cpp
   src/resources.cpp
   src/robot_log.cpp
+  src/scenario_conditions.cpp
   src/scenario_propose.cpp
   src/scenario_test.cpp
   src/simulation.cpp

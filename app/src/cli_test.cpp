@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -74,6 +75,36 @@ void superstatesEntered(const Coverage &c, const ChartModel *chart, std::vector<
     }
 }
 
+/** A probed transition's condition, as the chart says it: "!sensors.buttons.B0", "after 3000 ms". */
+std::string conditionText(const ChartTransition &t)
+{
+    std::string timer = t.after_s >= 0 ? "after " + num(t.after_s * 1000.0, 0) + " ms" : std::string();
+    if (t.guard.empty())
+        return timer;
+    return timer.empty() ? t.guard : timer + " and " + t.guard;
+}
+
+/** Probed transitions whose condition never held: "T5 A -> B (!sensors.buttons.B0): evaluated 14 times". */
+std::vector<std::string> guardsNeverTrue(const Coverage &c, const ChartModel &chart, size_t *probed = nullptr)
+{
+    std::vector<std::string> out;
+    size_t n = 0;
+    for (size_t i = 0; i < chart.transitions.size() && i < c.conditionProbed.size(); ++i) {
+        if (!c.conditionProbed[i])
+            continue;
+        ++n;
+        if (c.conditionHeld[i])
+            continue;
+        const ChartTransition &t = chart.transitions[i];
+        out.push_back(t.id + " " + t.label + " (" + conditionText(t) + "): " +
+                      (c.conditionEvaluated[i] ? "evaluated " + std::to_string(c.conditionEvaluated[i]) + " times, never true"
+                                               : std::string("never evaluated (its source state was never active)")));
+    }
+    if (probed)
+        *probed = n;
+    return out;
+}
+
 /** Human-readable coverage lines (indented). */
 void printCoverage(std::ostream &out, const Coverage &c, const ChartModel *chart, const std::string &indent)
 {
@@ -119,6 +150,14 @@ void printCoverage(std::ostream &out, const Coverage &c, const ChartModel *chart
         out << '\n';
         for (const auto &a : t.ambiguous)
             out << indent << "  (a state change two transitions explain, counted for neither: " << a << ")\n";
+        size_t probed = 0;
+        const auto falseGuards = guardsNeverTrue(c, *chart, &probed);
+        if (probed) {
+            out << indent << "guards never true: " << falseGuards.size() << " of " << probed
+                << " (conditions checked at every call that evaluated them)\n";
+            for (const auto &g : falseGuards)
+                out << indent << "  " << g << '\n';
+        }
     }
 }
 
@@ -164,6 +203,20 @@ std::string coverageJson(const Coverage &c, const ChartModel *chart)
           << (chart->transitions.empty() ? "null" : num(100.0 * double(t.takenCount()) / double(chart->transitions.size()), 1))
           << ", \"transitions_taken_list\": " << list(taken) << ", \"transitions_never_taken\": " << list(notTaken)
           << ", \"transitions_ambiguous\": " << list(t.ambiguous);
+        size_t probed = 0;
+        const auto falseGuards = guardsNeverTrue(c, *chart, &probed);
+        j << ", \"guards_probed\": " << probed << ", \"guards_never_true\": " << list(falseGuards) << ", \"conditions\": [";
+        bool firstCond = true;
+        for (size_t i = 0; i < chart->transitions.size() && i < c.conditionProbed.size(); ++i) {
+            if (!c.conditionProbed[i])
+                continue;
+            const ChartTransition &tr = chart->transitions[i];
+            j << (firstCond ? "" : ", ") << "{\"id\": " << jsonString(tr.id) << ", \"label\": " << jsonString(tr.label)
+              << ", \"condition\": " << jsonString(conditionText(tr)) << ", \"evaluated\": " << c.conditionEvaluated[i]
+              << ", \"held\": " << c.conditionHeld[i] << "}";
+            firstCond = false;
+        }
+        j << "]";
     }
     j << "}";
     return j.str();
@@ -238,6 +291,14 @@ std::string toJUnit(const std::vector<Ran> &ran, const Coverage &total, const Ch
               << "      <property name=\"transitions_total\" value=\"" << chart->transitions.size() << "\"/>\n"
               << "      <property name=\"suite_transitions_taken\" value=\"" << transitionCoverage(total, *chart).takenCount()
               << "\"/>\n";
+        if (chart && !res.coverage.conditionProbed.empty()) {
+            std::string ids;
+            for (const auto &g : guardsNeverTrue(total, *chart))
+                ids += (ids.empty() ? "" : " ") + g.substr(0, g.find(' '));
+            x << "      <property name=\"guards_never_true\" value=\"" << guardsNeverTrue(res.coverage, *chart).size()
+              << "\"/>\n"
+              << "      <property name=\"suite_guards_never_true\" value=\"" << xmlEscape(ids) << "\"/>\n";
+        }
         x
           << "    </properties>\n";
         for (size_t k = 0; k < r.scenario.steps.size() && k < res.steps.size(); ++k) {
@@ -287,8 +348,37 @@ struct Built {
     debug::ExprOptions names;
     int32_t initialState = -1;
     std::optional<ChartModel> chart;   ///< a statechart's states and transitions (from the generated C)
+    std::optional<ConditionProbe> probe;   ///< the chart's condition probe, when `build` was made from it
     bool ok = false;
 };
+
+/**
+ * A chart is built with its condition probe (instrumentConditions), written beside the generated
+ * C in a folder of its own; when that cannot be made, b.probe stays empty and the plain C is built.
+ */
+void buildWithConditionProbe(Built &b)
+{
+    std::ifstream in(b.source->cPath(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string error;
+    std::optional<ConditionProbe> probe = instrumentConditions(text.str(), *b.chart, &error);
+    if (!probe || probe->variables.empty() || probe->variables.size() > kMaxRowVariables / 2)
+        return;
+    const fs::path dir = fs::path(b.source->cPath()).parent_path() / "condition-probe";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::string path = (dir / fs::path(b.source->cPath()).filename()).string();
+    if (ec || !writeTextFile(path, probe->source, &error))
+        return;
+    ControllerBuild build = buildController(path);
+    if (!build.ok) {
+        discardBuild(build);
+        return;
+    }
+    b.build = std::move(build);
+    b.probe = std::move(probe);
+}
 
 /**
  * `test --propose DIR`: the skeletons for what `covered` left out, written into DIR (created);
@@ -360,7 +450,9 @@ int cmdTest(const Args &args)
         "Prints one line per expectation (each failure with its time, tick, the controller's state\n"
         "and the values of the condition's names there) and the coverage: states entered of those\n"
         "the controller's state enum declares, never-entered states, and the state changes taken,\n"
-        "per scenario and for the whole set.\n"
+        "per scenario and for the whole set. For a statechart also the chart's transitions taken and\n"
+        "the guards never true (a copy of its C reports each condition it evaluates, so a count is\n"
+        "exact and a guard's state being active is known; docs/scenarios.md#coverage).\n"
         "\n"
         "The same inputs give the same result: --seed N replaces every scenario's seed.\n"
         "\n"
@@ -455,18 +547,26 @@ int cmdTest(const Args &args)
             std::cerr << error << '\n';
             return kExitUsage;
         }
-        b.build = buildController(b.source->cPath());
+        b.names.stateNames = debug::stateNamesOfFile(b.source->cPath());
+        if (b.source->generated())
+            b.chart = chartModelOfGeneratedC(b.source->cPath(), b.names.stateNames);
+        if (b.chart)
+            buildWithConditionProbe(b);
+        if (!b.probe)
+            b.build = buildController(b.source->cPath());
         for (const auto &d : b.build.diagnostics)
             std::cerr << d.format() << '\n';
         if (!b.build.ok) {
             std::cerr << "kobuki-studio test: " << controller << " did not compile\n";
             return kExitUsage;
         }
-        b.names.stateNames = debug::stateNamesOfFile(b.source->cPath());
         std::string why;
-        b.names.variables = debug::declaredVariables(b.build.sourcePath, b.build.modulePath, &why);
-        if (b.names.variables.size() > kMaxRowVariables)
-            b.names.variables.resize(kMaxRowVariables);
+        for (auto &v : debug::declaredVariables(b.build.sourcePath, b.build.modulePath, &why))
+            if (v.name.rfind("ks_probe", 0) != 0)
+                b.names.variables.push_back(v);
+        const size_t room = kMaxRowVariables - (b.probe ? b.probe->variables.size() : 0);
+        if (b.names.variables.size() > room)
+            b.names.variables.resize(room);
         b.ok = true;
     }
     std::vector<std::vector<std::optional<debug::Expr>>> conditions;
@@ -489,8 +589,6 @@ int cmdTest(const Args &args)
     const ChartModel *chart = nullptr;   // the statechart's states and transitions; null for hand-written C
     for (auto &[profile, b] : builds) {
         b.initialState = initialStateOf(b.source->cPath(), b.names.stateNames);
-        if (b.source->generated())
-            b.chart = chartModelOfGeneratedC(b.source->cPath(), b.names.stateNames);
         if (!chart && b.chart)
             chart = &*b.chart;
     }
@@ -505,6 +603,7 @@ int cmdTest(const Args &args)
         opts.exprOptions = b.names;
         opts.seed = seed;
         opts.initialState = b.initialState;
+        opts.conditionProbe = b.probe ? &*b.probe : nullptr;
         r.result = runTestScenario(b.build, r.scenario, conditions[i], opts);
         const TestRunResult &res = r.result;
         if (!res.error.empty()) {

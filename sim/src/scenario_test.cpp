@@ -609,9 +609,30 @@ TestRunResult runTestScenario(const ControllerBuild &build, const TestScenario &
     spec.config.noise = scenario.noise;
     spec.config.useWorldPresses = false;
     spec.config.defaultPress = false;
+    if (options.conditionProbe)
+        spec.variables = options.conditionProbe->variables;
     for (const auto &v : options.exprOptions.variables)
-        spec.variables.push_back(v.name);
+        if (spec.variables.size() < kMaxRowVariables)
+            spec.variables.push_back(v.name);
     spec.reportVariables = !spec.variables.empty();
+    // The judge reads the controller variables in exprOptions order, without the probe's.
+    auto controllerValues = [&](const RunOutcome &o) {
+        std::vector<int> column;
+        for (const auto &v : options.exprOptions.variables) {
+            const auto it = std::find(o.variableNames.begin(), o.variableNames.end(), v.name);
+            column.push_back(it == o.variableNames.end() ? -1 : int(it - o.variableNames.begin()));
+        }
+        std::vector<RowVariables> out;
+        out.reserve(o.variables.size());
+        for (const RowVariables &row : o.variables) {
+            RowVariables r(column.size(), std::nan(""));
+            for (size_t j = 0; j < column.size(); ++j)
+                if (column[j] >= 0 && size_t(column[j]) < row.size())
+                    r[j] = row[size_t(column[j])];
+            out.push_back(std::move(r));
+        }
+        return out;
+    };
 
     const double never = scenario.duration_s + 3600.0;
     for (int iteration = 0; iteration <= int(n) + 1; ++iteration) {
@@ -651,7 +672,7 @@ TestRunResult runTestScenario(const ControllerBuild &build, const TestScenario &
             return result;
         }
         const std::string runEnd = result.outcome.end == RunEnd::Completed ? std::string() : result.outcome.message;
-        result.steps = judgeSteps(scenario, conditions, result.outcome.rows, result.outcome.variables,
+        result.steps = judgeSteps(scenario, conditions, result.outcome.rows, controllerValues(result.outcome),
                                   options.exprOptions.stateNames, period, runEnd);
         // The earliest conditional input whose anchor is now known gets fixed; run again with it.
         double earliest = -1.0;
@@ -678,6 +699,9 @@ TestRunResult runTestScenario(const ControllerBuild &build, const TestScenario &
     result.coverage.stateNames = options.exprOptions.stateNames;
     result.coverage.initialState = options.initialState;
     result.coverage.add(result.outcome.rows);
+    if (options.conditionProbe)
+        addConditionProbe(result.coverage, *options.conditionProbe, result.outcome.rows, result.outcome.variableNames,
+                          result.outcome.variables);
     return result;
 }
 
@@ -712,6 +736,18 @@ void Coverage::merge(const Coverage &other)
         entered[k] += v;
     for (const auto &[k, v] : other.changes)
         changes[k] += v;
+    if (conditionEvaluated.size() < other.conditionEvaluated.size()) {
+        conditionEvaluated.resize(other.conditionEvaluated.size(), 0);
+        conditionHeld.resize(other.conditionEvaluated.size(), 0);
+        conditionProbed.resize(other.conditionEvaluated.size(), false);
+    }
+    for (size_t i = 0; i < other.conditionEvaluated.size(); ++i) {
+        conditionEvaluated[i] += other.conditionEvaluated[i];
+        conditionHeld[i] += other.conditionHeld[i];
+        conditionProbed[i] = conditionProbed[i] || other.conditionProbed[i];
+    }
+    for (const auto &[k, v] : other.changesByProbe)
+        changesByProbe[k] += v;
 }
 
 size_t Coverage::statesDeclared() const
@@ -970,10 +1006,22 @@ TransitionCoverage transitionCoverage(const Coverage &coverage, const ChartModel
     TransitionCoverage out;
     out.taken.assign(model.transitions.size(), 0);
     auto has = [](const std::vector<int32_t> &v, int32_t id) { return std::find(v.begin(), v.end(), id) != v.end(); };
-    for (const auto &[change, count] : coverage.changes) {
+    const bool probed = coverage.conditionProbed.size() == model.transitions.size();
+    auto isProbed = [&](size_t i) { return probed && coverage.conditionProbed[i]; };
+    for (size_t i = 0; i < model.transitions.size(); ++i)
+        if (isProbed(i))
+            out.taken[i] = coverage.conditionHeld[i];
+    for (const auto &[change, all] : coverage.changes) {
+        uint64_t count = all;
+        if (probed) {   // what no held condition explains was taken by a transition without one
+            const auto it = coverage.changesByProbe.find(change);
+            count -= std::min(count, it == coverage.changesByProbe.end() ? uint64_t(0) : it->second);
+            if (count == 0)
+                continue;
+        }
         std::vector<size_t> matches;
         for (size_t i = 0; i < model.transitions.size(); ++i)
-            if (has(model.transitions[i].from, change.first) && has(model.transitions[i].to, change.second))
+            if (!isProbed(i) && has(model.transitions[i].from, change.first) && has(model.transitions[i].to, change.second))
                 matches.push_back(i);
         if (matches.size() == 1) {
             out.taken[matches[0]] += count;

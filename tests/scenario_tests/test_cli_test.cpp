@@ -124,7 +124,7 @@ TEST_F(TestCli, TemplateChartCoversEveryStateAndTransitionWithTheBundledScenario
     EXPECT_NE(readFile(junit).find("name=\"transitions_total\" value=\"7\""), std::string::npos);
 }
 
-TEST_F(TestCli, PauseResumeChartPassesItsScenariosAndNamesTheTransitionsStateChangesCannotTellApart)
+TEST_F(TestCli, PauseResumeChartPassesItsScenariosAndItsConditionProbeTellsTheTwoWaysBackToDriveApart)
 {
     const fs::path json = m_dir / "r.json";
     const Result r = run("test '" + kSrc + "/resources/charts/pause_resume.scxml' '" + kScenarios +
@@ -135,10 +135,43 @@ TEST_F(TestCli, PauseResumeChartPassesItsScenariosAndNamesTheTransitionsStateCha
     const Value &cov = *v.find("coverage");
     EXPECT_EQ(cov.find("states_percent")->number, 100);
     EXPECT_EQ(cov.find("transitions_total")->number, 8);
-    // T8 (turned far enough) and T9 (after 3 s) both go TURN_AWAY -> DRIVE: neither is claimed.
-    EXPECT_EQ(cov.find("transitions_taken")->number, 6);
-    ASSERT_EQ(cov.find("transitions_ambiguous")->items.size(), 1u);
-    EXPECT_NE(cov.find("transitions_ambiguous")->items[0].string.find("T8 or T9"), std::string::npos);
+    // T8 (turned far enough) and T9 (after 3 s) both go TURN_AWAY -> DRIVE; the state changes alone
+    // cannot tell them apart, the condition probe can: T8 fired each time, T9's timer never ran out.
+    EXPECT_EQ(cov.find("transitions_taken")->number, 7);
+    EXPECT_TRUE(cov.find("transitions_ambiguous")->items.empty());
+    ASSERT_EQ(cov.find("transitions_never_taken")->items.size(), 1u);
+    EXPECT_EQ(cov.find("transitions_never_taken")->items[0].string, "T9 TURN_AWAY -> DRIVE");
+    EXPECT_EQ(cov.find("guards_probed")->number, 8);
+    ASSERT_EQ(cov.find("guards_never_true")->items.size(), 1u);
+    const std::string never = cov.find("guards_never_true")->items[0].string;
+    EXPECT_EQ(never.rfind("T9 TURN_AWAY -> DRIVE (after 3000 ms): evaluated ", 0), 0u) << never;
+    EXPECT_NE(never.find("times, never true"), std::string::npos) << never;
+    for (const auto &c : cov.find("conditions")->items) {
+        if (c.find("id")->string == "T8") {
+            EXPECT_GT(c.find("held")->number, 0) << "T8 fired";
+        }
+    }
+    EXPECT_NE(r.out.find("guards never true: 1 of 8"), std::string::npos) << r.out;
+}
+
+TEST_F(TestCli, GuardsNeverTrueSaysWhetherTheSourceWasActive)
+{
+    const fs::path json = m_dir / "r.json", junit = m_dir / "r.xml";
+    const Result r = run("test '" + kSrc + "/resources/charts/template.scxml' '" + kScenarios +
+                         "template-square.scenario.json' --json '" + json.string() + "' --junit '" + junit.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    // The square never presses B0 while driving (T8) and never gets to the pause (T5).
+    EXPECT_NE(r.out.find("guards never true: 2 of 6"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("T8 RUNNING -> PAUSE_WAIT_BUTTON_RELEASE (sensors.buttons.B0): evaluated "), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("T5 PAUSE_WAIT_BUTTON_RELEASE -> UNPAUSE_WAIT_BUTTON_PRESS (!sensors.buttons.B0): never "
+                         "evaluated (its source state was never active)"),
+              std::string::npos) << r.out;
+    const std::string xml = readFile(junit);
+    EXPECT_NE(xml.find("<property name=\"guards_never_true\" value=\"2\"/>"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<property name=\"suite_guards_never_true\" value=\"T8 T5\"/>"), std::string::npos) << xml;
+    const Value v = parseJson(json);
+    EXPECT_EQ(v.find("coverage")->find("guards_never_true")->items.size(), 2u);
 }
 
 TEST_F(TestCli, BrokenCopyFailsTheExpectedExpectationAtItsTime)

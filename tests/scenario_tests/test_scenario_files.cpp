@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include "ks/sim/debug/state_probe.h"
 #include "ks/sim/scenario_propose.h"
@@ -482,6 +485,137 @@ TEST(ScenarioPropose, HandWrittenCGetsOneTodoExpectationPerNeverEnteredState)
         ASSERT_EQ(sc->steps.size(), 1u);
         EXPECT_NE(sc->steps[0].todo.find("hand-written C"), std::string::npos);
     }
+}
+
+} // namespace
+
+namespace {
+
+std::string slurp(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+size_t transitionIndex(const ChartModel &m, const std::string &id)
+{
+    for (size_t i = 0; i < m.transitions.size(); ++i)
+        if (m.transitions[i].id == id)
+            return i;
+    return m.transitions.size();
+}
+
+TEST(ScenarioConditionProbe, WrapsEachConditionWhereTheGeneratedCTestsIt)
+{
+    const std::string c = kSrc + "/tests/editor/golden/template.c";
+    const auto names = debug::stateNamesOfFile(c);
+    const auto model = chartModelOfGeneratedC(c, names);
+    ASSERT_TRUE(model);
+    std::string error;
+    const auto probe = instrumentConditions(slurp(c), *model, &error);
+    ASSERT_TRUE(probe) << error;
+    EXPECT_EQ(probe->transitionOfBit.size(), 6u) << "every transition but INITIAL's unconditional T4";
+    EXPECT_EQ(probe->variables, (std::vector<std::string>{"ks_probeEvaluated0", "ks_probeHeld0"}));
+    EXPECT_NE(probe->source.find("if (KS_IN_RUNNING(state) && ks_probe(0u, ((sensors.buttons.B0)) ? 1 : 0)) {"),
+              std::string::npos) << probe->source;
+    EXPECT_NE(probe->source.find("if (ks_probe(1u, (!sensors.buttons.B0) ? 1 : 0)) {"), std::string::npos);
+    EXPECT_NE(probe->source.find("/* ---- Transitions: at most one per call; superstates first, then by priority ---- */\n"
+                                 "    ks_probeEvaluated0 = 0;\n    ks_probeHeld0 = 0;\n"),
+              std::string::npos) << "cleared at the start of each call";
+    // A model that does not match the text is refused, not guessed.
+    ChartModel wrong = *model;
+    wrong.transitions[0].conditionLine += 1;
+    EXPECT_FALSE(instrumentConditions(slurp(c), wrong, &error));
+    EXPECT_NE(error.find("T8"), std::string::npos) << error;
+}
+
+TEST(ScenarioConditionProbe, ChangesNothingInTheRunAndCountsEachFiringExactly)
+{
+    const std::string golden = kSrc + "/tests/editor/golden/template.c";
+    const auto names = debug::stateNamesOfFile(golden);
+    const auto model = chartModelOfGeneratedC(golden, names);
+    ASSERT_TRUE(model);
+    std::string error;
+    const auto probe = instrumentConditions(slurp(golden), *model, &error);
+    ASSERT_TRUE(probe) << error;
+    const fs::path dir = fs::temp_directory_path() / ("ks-probe-test-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "plain");
+    fs::create_directories(dir / "probe");
+    fs::copy_file(golden, dir / "plain" / "kobukiNavigationStatechart.c");
+    std::ofstream(dir / "probe" / "kobukiNavigationStatechart.c") << probe->source;
+    ControllerBuild plain = buildController((dir / "plain" / "kobukiNavigationStatechart.c").string());
+    ControllerBuild probed = buildController((dir / "probe" / "kobukiNavigationStatechart.c").string());
+    ASSERT_TRUE(plain.ok && probed.ok);
+    Diagnostics d;
+    const auto scenario = loadTestScenario(kSrc + "/resources/scenarios/template-pause-resume.scenario.json", d);
+    ASSERT_TRUE(scenario);
+    TestRunOptions opts;
+    opts.exprOptions.stateNames = names;
+    opts.initialState = initialStateOf(golden, names);
+    const auto conditions = checkConditions(*scenario, opts.exprOptions, d);
+    ASSERT_TRUE(conditions);
+    const TestRunResult a = runTestScenario(plain, *scenario, *conditions, opts);
+    opts.conditionProbe = &*probe;
+    const TestRunResult b = runTestScenario(probed, *scenario, *conditions, opts);
+    discardBuild(plain);
+    discardBuild(probed);
+    fs::remove_all(dir);
+    ASSERT_TRUE(a.error.empty() && b.error.empty()) << a.error << b.error;
+    EXPECT_TRUE(a.ok() && b.ok());
+    ASSERT_EQ(a.outcome.rows.size(), b.outcome.rows.size());
+    for (size_t i = 0; i < a.outcome.rows.size(); ++i) {
+        const TraceRow &x = a.outcome.rows[i], &y = b.outcome.rows[i];
+        ASSERT_TRUE(x.state == y.state && x.leftCmd_mm_s == y.leftCmd_mm_s && x.rightCmd_mm_s == y.rightCmd_mm_s &&
+                    x.pose.x_m == y.pose.x_m && x.pose.y_m == y.pose.y_m)
+            << "the probed controller differs at tick " << x.tick;
+    }
+    // Every firing of a probed transition is one state change; the unprobed T4 is read off the changes.
+    const Coverage &cov = b.coverage;
+    ASSERT_EQ(cov.conditionHeld.size(), model->transitions.size());
+    const size_t t9 = transitionIndex(*model, "T9"), t8 = transitionIndex(*model, "T8"), t4 = transitionIndex(*model, "T4");
+    EXPECT_EQ(cov.conditionHeld[t9], (cov.changes.at({4, 5})));   // DRIVE -> TURN
+    EXPECT_GT(cov.conditionHeld[t8], 0u) << "the scenario pauses";
+    EXPECT_GT(cov.conditionEvaluated[t8], cov.conditionHeld[t8]) << "B0 is tested at every call in RUNNING";
+    EXPECT_FALSE(cov.conditionProbed[t4]);
+    const TransitionCoverage exact = transitionCoverage(cov, *model), byChanges = transitionCoverage(a.coverage, *model);
+    EXPECT_EQ(exact.taken, byChanges.taken) << "the template's state changes are unambiguous: both ways agree";
+    EXPECT_EQ(exact.taken[t4], 1u);
+}
+
+TEST(ScenarioConditionProbe, TellsApartTwoTransitionsBetweenTheSameStates)
+{
+    const std::string c = kSrc + "/tests/editor/golden/pause_resume.c";
+    const auto names = debug::stateNamesOfFile(c);
+    const auto model = chartModelOfGeneratedC(c, names);
+    ASSERT_TRUE(model);
+    int32_t turnAway = -1, drive = -1;
+    for (size_t i = 0; i < names.size(); ++i) {
+        turnAway = names[i] == "TURN_AWAY" ? int32_t(i) : turnAway;
+        drive = names[i] == "DRIVE" ? int32_t(i) : drive;
+    }
+    Coverage cov;
+    cov.stateNames = names;
+    cov.changes[{turnAway, drive}] = 2;
+    TransitionCoverage t = transitionCoverage(cov, *model);
+    const size_t t8 = transitionIndex(*model, "T8"), t9 = transitionIndex(*model, "T9");
+    EXPECT_EQ(t.taken[t8] + t.taken[t9], 0u) << "state changes alone cannot tell T8 from T9";
+    ASSERT_EQ(t.ambiguous.size(), 1u);
+    // With the probe: T8's condition held at both changes, T9's never.
+    cov.conditionProbed.assign(model->transitions.size(), false);
+    cov.conditionEvaluated.assign(model->transitions.size(), 0);
+    cov.conditionHeld.assign(model->transitions.size(), 0);
+    for (size_t i = 0; i < model->transitions.size(); ++i)
+        cov.conditionProbed[i] = !model->transitions[i].condition.empty();
+    cov.conditionHeld[t8] = 2;
+    cov.conditionEvaluated[t8] = cov.conditionEvaluated[t9] = 30;
+    cov.changesByProbe[{turnAway, drive}] = 2;
+    t = transitionCoverage(cov, *model);
+    EXPECT_EQ(t.taken[t8], 2u);
+    EXPECT_EQ(t.taken[t9], 0u);
+    EXPECT_TRUE(t.ambiguous.empty());
 }
 
 } // namespace

@@ -128,6 +128,17 @@ struct Coverage {
     int32_t initialState = -1;
     std::map<int32_t, uint64_t> entered;                 ///< state id -> times entered (the first row counts)
     std::map<std::pair<int32_t, int32_t>, uint64_t> changes;   ///< (from, to) -> times taken
+    /**
+     * Chart runs with the condition probe (instrumentConditions), per ChartModel::transitions
+     * index; empty without a probe. A condition is the transition's guard and/or timer as the
+     * generated C tests it, after the state test; it is evaluated only while its source state is
+     * active and no transition before it in the if/else chain fired, and when it holds the
+     * transition fires (so `conditionHeld` counts firings exactly, self-transitions included).
+     */
+    std::vector<uint64_t> conditionEvaluated;   ///< calls that evaluated it; probed transitions only
+    std::vector<uint64_t> conditionHeld;        ///< calls where it held
+    std::vector<bool> conditionProbed;          ///< the transition has a probed condition
+    std::map<std::pair<int32_t, int32_t>, uint64_t> changesByProbe;   ///< state changes a held condition explains
     /** Adds a run's rows (state changes between consecutive rows; -1 rows are ignored). */
     void add(std::span<const TraceRow> rows);
     void merge(const Coverage &other);
@@ -187,9 +198,45 @@ struct ChartModel {
  */
 std::optional<ChartModel> chartModelOfGeneratedC(const std::string &cPath, const std::vector<std::string> &stateNames);
 
+/**
+ * The condition probe of a generated chart: each transition's condition (the part after the
+ * state test) wrapped as `ks_probe(k, (COND) ? 1 : 0)`, which sets bit k of two globals,
+ * `ks_probeEvaluated0` and `ks_probeHeld0` (`...1` for k >= 32, ...), cleared at the start of each
+ * call and reported with each row like any controller variable. Behaviour is unchanged: each
+ * condition is evaluated exactly when, and as often as, the generated C evaluates it.
+ */
+struct ConditionProbe {
+    std::string source;                    ///< the instrumented C (compile this instead)
+    std::vector<int> transitionOfBit;      ///< probe k -> ChartModel::transitions index
+    std::vector<std::string> variables;    ///< ks_probeEvaluated0, ks_probeHeld0, ... (report these first)
+    size_t transitions = 0;                ///< ChartModel::transitions.size()
+};
+
+/**
+ * Instruments `generatedC` (the text chartModelOfGeneratedC read `model` from). Transitions with
+ * no condition (the only way out of a state, `else`) are not probed: their firings are still read
+ * off the state changes. nullopt with *error when an anchor's `if` line is not where the model says.
+ */
+std::optional<ConditionProbe> instrumentConditions(const std::string &generatedC, const ChartModel &model,
+                                                   std::string *error);
+
+/**
+ * Adds the probe's bits of one run to `coverage` (conditionEvaluated, conditionHeld,
+ * changesByProbe): `names` the run's variable names (RunOutcome::variableNames), `values` its rows'
+ * values. Rows without the probe's variables add nothing.
+ */
+void addConditionProbe(Coverage &coverage, const ConditionProbe &probe, std::span<const TraceRow> rows,
+                       const std::vector<std::string> &names, std::span<const RowVariables> values);
+
 /** Which chart transitions the state changes of `coverage` took. */
 struct TransitionCoverage {
-    std::vector<uint64_t> taken;    ///< per ChartModel::transitions index: times taken (a unique match)
+    /**
+     * Per ChartModel::transitions index: times taken. With the condition probe, a probed
+     * transition's count is exact (its condition held); the state changes no held condition
+     * explains are matched to the unprobed transitions. Without it: a state change that exactly one
+     * transition explains.
+     */
+    std::vector<uint64_t> taken;
     /**
      * State changes that more than one transition explains (e.g. a guard and an after(3 s) timeout
      * between the same two states): "T8 or T9 (TURN_AWAY -> DRIVE) x2". They count for none of them.
@@ -204,6 +251,8 @@ struct TestRunOptions {
     debug::ExprOptions exprOptions;   ///< state names and controller variables (checkConditions)
     std::optional<uint64_t> seed;     ///< overrides the scenario's seed
     int32_t initialState = -1;        ///< Coverage::initialState (initialStateOf)
+    /** A chart built from ConditionProbe::source: its bits are reported and counted (Coverage). */
+    const ConditionProbe *conditionProbe = nullptr;
     double watchdog_s = 0.010;
     int memoryLimit_MiB = 1024;
 };
