@@ -288,3 +288,77 @@ TEST(TestsPanel, CoverageDimsWhatTheRunNeverReachedOnTheTemplateChart)
     EXPECT_GT(dimmedLeaves, 0);
     EXPECT_TRUE(panel->coverage().contains(QStringLiteral("the last run"))) << panel->coverage().toStdString();
 }
+
+TEST(TestsPanel, RecordScenarioWritesTheRunsPressesAndReproducesTheRun)
+{
+    QTemporaryDir dir;
+    auto w = ks::app::test::makeTestWindow();
+    ASSERT_TRUE(w->newFromTemplate(dir.filePath("ws")));
+    ASSERT_TRUE(w->selectWorld(QStringLiteral("empty")));
+    RunController *run = w->runController();
+    const QString path = dir.filePath("ws/recorded.scenario.json");
+    QStringList warnings;
+    w->setWarner([&](const QString &, const QString &m) { warnings << m; });
+    EXPECT_FALSE(w->recordScenario(path)) << "nothing ran yet: there is nothing to record";
+    EXPECT_FALSE(QFile::exists(path));
+    ASSERT_EQ(warnings.size(), 1);
+    EXPECT_TRUE(warnings.front().contains(QStringLiteral("Run the controller first"))) << warnings.front().toStdString();
+
+    w->setSpeed(2.0);
+    w->buildAndRun();
+    ASSERT_TRUE(waitFor([&] { return run->phase() == RunController::Phase::Running && run->rows().size() > 10; }, 90000));
+    ks::app::test::clickPlay(w->simView());   // a real click on the Play button (B0) of the view
+    ASSERT_TRUE(waitFor([&] { return run->rows().size() > 80; }, 90000));
+    w->togglePause();
+    ASSERT_TRUE(waitFor([&] { return run->phase() == RunController::Phase::Paused && run->ticksInFlight() == 0; }, 20000));
+    const std::vector<ks::sim::TraceRow> rows = run->rows();
+    ASSERT_TRUE(w->recordScenario(path));
+
+    // The file loads with the scenario loader and has the press (and the final-state skeleton).
+    ks::sim::Diagnostics d;
+    auto scenario = ks::sim::loadTestScenario(path.toStdString(), d);
+    ASSERT_TRUE(scenario) << (d.empty() ? std::string() : d.front().format());
+    EXPECT_EQ(scenario->world, "empty");
+    EXPECT_EQ(scenario->seed, run->runSpec().config.seed);
+    int presses = 0, expects = 0;
+    for (const auto &s : scenario->steps) {
+        presses += s.kind == ks::sim::StepKind::Press && s.button == 0;
+        expects += s.kind == ks::sim::StepKind::Expect;
+    }
+    EXPECT_EQ(presses, 1);
+    EXPECT_EQ(expects, 1);
+    // It is listed in the Tests panel.
+    bool listed = false;
+    for (const auto &r : w->testsPanel()->files())
+        listed = listed || (r.name == QStringLiteral("recorded") && r.status != TestFileRow::Status::Error);
+    EXPECT_TRUE(listed);
+
+    // Run headless, it reproduces the run: B0 down on the same ticks, the same states, and it passes.
+    const auto &build = run->lastBuild();
+    ks::sim::debug::ExprOptions names;
+    names.stateNames = ks::sim::debug::stateNamesOfFile(build.sourcePath);
+    auto conditions = ks::sim::checkConditions(*scenario, names, d);
+    ASSERT_TRUE(conditions);
+    ks::sim::TestRunOptions options;
+    options.exprOptions = names;
+    const ks::sim::TestRunResult result = ks::sim::runTestScenario(build, *scenario, *conditions, options);
+    ASSERT_TRUE(result.error.empty()) << result.error;
+    EXPECT_TRUE(result.ok()) << "the final-state expectation of the recorded run fails: "
+                             << (result.steps.empty() ? std::string() : result.steps.back().message);
+    const auto &again = result.outcome.rows;
+    ASSERT_GE(again.size(), rows.size());
+    int downTicks = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+        ASSERT_EQ(bool(again[i].sensors.buttons.B0), bool(rows[i].sensors.buttons.B0)) << "B0 differs at tick " << i;
+        ASSERT_EQ(again[i].state, rows[i].state) << "the state differs at tick " << i;
+        downTicks += rows[i].sensors.buttons.B0;
+    }
+    EXPECT_GT(downTicks, 0) << "the click on Play never reached the controller";
+    EXPECT_NEAR(again[rows.size() - 1].pose.x_m, rows.back().pose.x_m, 1e-9);
+
+    // Never over an existing file without asking: a "no" keeps it.
+    const QString before = ks::app::test::readText(path);
+    w->setAsker([](const QString &, const QString &) { return false; });
+    EXPECT_FALSE(w->recordScenario(path));
+    EXPECT_EQ(ks::app::test::readText(path), before);
+}

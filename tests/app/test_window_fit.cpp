@@ -14,6 +14,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QLineEdit>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -102,4 +103,19 @@ TEST(WindowFit, TheFindFieldIsWideAndEscClosesTheBar)
                                                        << w->findBar()->findField()->width() << " px wide";
     QTest::keyClick(w->findBar()->findField(), Qt::Key_Escape);
     EXPECT_FALSE(w->findBar()->isVisible()) << "Esc did not close the find bar";
+}
+
+TEST(WindowFit, TestsPanelWithResultsFits1280x720)
+{
+    QTemporaryDir dir;
+    auto w = ks::app::test::makeTestWindow();
+    ASSERT_TRUE(w->newFromTemplate(dir.filePath("ws")));
+    auto *dock = w->findChild<QDockWidget *>(QStringLiteral("testsDock"));
+    ASSERT_NE(dock, nullptr);
+    dock->show();
+    dock->raise();
+    QSignalSpy finished(w.get(), &MainWindow::testsFinished);
+    w->runTests();   // the bundled template scenarios: long result texts in every row
+    ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 240000));
+    expectFits(w.get(), "tests dock with results");
 }

@@ -9,6 +9,7 @@
 #include "gui/console_panel.h"
 #include "gui/run_controller.h"
 #include "gui/tests_panel.h"
+#include "gui/world_document.h"
 #include "gui/workspace.h"
 
 #include "chart_editor.h"
@@ -26,6 +27,7 @@
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QMenu>
+#include <QSaveFile>
 #include <QSet>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -198,6 +200,29 @@ void MainWindow::createTests()
         runMenu->insertAction(m_gradeAction, runAll);
     else
         addAction(runAll);
+    auto *record = new QAction(tr("Record &scenario..."), this);
+    record->setObjectName(QStringLiteral("recordScenarioAction"));
+    record->setToolTip(tr("Write the last run's presses (B0..B2) with their times, its world, profile and seed into a "
+                          "new scenario file, with an expectation for the state it ended in"));
+    connect(record, &QAction::triggered, this, [this] {
+        const QString folder = m_workspace->isOpen() ? m_workspace->folder()
+                               : !chartPath().isEmpty() ? QFileInfo(chartPath()).absolutePath()
+                                                        : QDir::homePath();
+        QString path = m_chooseSaveFile(tr("Record scenario"), QDir(folder).filePath(QStringLiteral("recorded.scenario.json")),
+                                        tr("Scenario files (*.scenario.json)"));
+        if (path.isEmpty())
+            return;
+        if (!path.endsWith(QLatin1String(".scenario.json"))) {
+            if (path.endsWith(QLatin1String(".json")))
+                path.chop(5);
+            path += QStringLiteral(".scenario.json");
+        }
+        recordScenario(path);
+    });
+    if (auto *runMenu = qobject_cast<QMenu *>(m_runAction->parent()))
+        runMenu->insertAction(m_gradeAction, record);
+    else
+        addAction(record);
     connect(m_tests, &TestsPanel::runAllRequested, this, [this] { runTests(); });
     connect(m_tests, &TestsPanel::runRequested, this, [this](const QString &path) { runTests({path}); });
     connect(m_tests, &TestsPanel::reloadRequested, this, &MainWindow::reloadTests);
@@ -601,6 +626,130 @@ void MainWindow::updateChartCoverage()
             m_chart->scene()->setUncovered(shown ? ids : QSet<QString>());
     }
     m_tests->setCoverage(text);
+}
+
+// ---- recording a scenario from a run ----
+
+namespace {
+
+/** A JSON string literal. */
+QString jsonText(const QString &s)
+{
+    QString out = QStringLiteral("\"");
+    for (const QChar c : s) {
+        if (c == QLatin1Char('"') || c == QLatin1Char('\\'))
+            out += QLatin1Char('\\') + QString(c);
+        else if (c.unicode() < 0x20)
+            out += QStringLiteral("\\u%1").arg(int(c.unicode()), 4, 16, QLatin1Char('0'));
+        else
+            out += c;
+    }
+    return out + QLatin1Char('"');
+}
+
+} // namespace
+
+bool MainWindow::recordScenario(const QString &path)
+{
+    const auto &rows = m_run->rows();
+    const auto phase = m_run->phase();
+    if (rows.empty() || m_run->isReplay() || phase == RunController::Phase::Building ||
+        phase == RunController::Phase::Idle) {
+        m_warn(tr("Record scenario"), tr("Run the controller first (F5), press its buttons, then record the run."));
+        return false;
+    }
+    if (m_worldDoc->isModified()) {
+        m_warn(tr("Record scenario"), tr("The world has unsaved edits: save it (Save world as...) so the scenario can "
+                                         "name it, then record."));
+        return false;
+    }
+    const QFileInfo target(path);
+    if (!target.fileName().endsWith(QLatin1String(".scenario.json"))) {
+        m_warn(tr("Record scenario"), tr("A scenario file's name ends in .scenario.json (the Tests panel lists those): %1")
+                                         .arg(QDir::toNativeSeparators(path)));
+        return false;
+    }
+    if (target.exists() && !m_ask(tr("Record scenario"), tr("%1 exists. Replace it with the recorded scenario?")
+                                                           .arg(QDir::toNativeSeparators(path))))
+        return false;
+    const ks::sim::SimConfig &config = m_run->runSpec().config;
+    const double period = ks::sim::controlPeriod(config.profile);
+    // The presses as the controller saw them (each row holds the packet of its call): down from
+    // half a period before the first call that saw it, up half a period before the first that did
+    // not - scripted presses are read with each sensor packet, so the same calls see them.
+    auto ms = [](double s) { return qint64(std::llround(s * 1000.0)); };
+    auto isDown = [](const ks::sim::TraceRow &r, int b) {
+        return b == 0 ? bool(r.sensors.buttons.B0) : b == 1 ? bool(r.sensors.buttons.B1) : bool(r.sensors.buttons.B2);
+    };
+    struct Press {
+        qint64 at_ms, hold_ms;   // hold < 0: still down at the end
+        int button;
+    };
+    std::vector<Press> pressList;
+    for (int b = 0; b < 3; ++b) {
+        qint64 start = -1;
+        for (const auto &r : rows) {
+            const bool down = isDown(r, b);
+            if (down && start < 0)
+                start = ms(r.t_s - period / 2.0);
+            else if (!down && start >= 0) {
+                pressList.push_back({start, ms(r.t_s - period / 2.0) - start, b});
+                start = -1;
+            }
+        }
+        if (start >= 0)
+            pressList.push_back({start, -1, b});
+    }
+    std::sort(pressList.begin(), pressList.end(), [](const Press &a, const Press &b) { return a.at_ms < b.at_ms; });
+    QStringList steps;
+    int presses = 0;
+    for (const Press &p : pressList) {
+        QString step = QStringLiteral("    {\"id\": \"press-%1\", \"press\": \"B%2\", \"at_ms\": %3")
+                           .arg(++presses)
+                           .arg(p.button)
+                           .arg(std::max<qint64>(0, p.at_ms));
+        if (p.hold_ms >= 0)
+            step += QStringLiteral(", \"hold_ms\": %1").arg(p.hold_ms);
+        steps << step + QStringLiteral("}");
+    }
+    // The skeleton to edit: the state the run ended in, on its last tick.
+    const auto names = ks::sim::debug::stateNamesOfFile(m_run->lastBuild().sourcePath);
+    const auto &last = rows.back();
+    const qint64 lastMs = ms(last.t_s);
+    const qint64 periodMs = ms(period);
+    if (last.state >= 0 && size_t(last.state) < names.size())
+        steps << QStringLiteral("    {\"id\": \"final-state\", \"at_ms\": %1, \"expect\": %2, \"within_ms\": %3}")
+                     .arg(std::max<qint64>(0, lastMs - periodMs))
+                     .arg(jsonText(QStringLiteral("state == ") + QString::fromStdString(names[size_t(last.state)])))
+                     .arg(periodMs * 2);
+    // The world: a bundled name, or the file relative to the scenario.
+    QString world = m_worldKey;
+    if (QFileInfo(world).isAbsolute())
+        world = target.absoluteDir().relativeFilePath(world);
+    const QString name = target.fileName().remove(QStringLiteral(".scenario.json"));
+    QString text;
+    text += QStringLiteral("{\n  \"format\": \"kobuki-studio-scenario\",\n  \"version\": 1,\n");
+    text += QStringLiteral("  \"name\": %1,\n").arg(jsonText(name));
+    text += QStringLiteral("  \"title\": %1,\n")
+                .arg(jsonText(tr("Recorded from a run of %1 s: %n press(es); edit the expectations", nullptr, presses)
+                                  .arg(last.t_s, 0, 'f', 2)));
+    text += QStringLiteral("  \"world\": %1,\n").arg(jsonText(world));
+    text += QStringLiteral("  \"profile\": \"%1\",\n").arg(QLatin1String(ks::sim::profileName(config.profile)));
+    text += QStringLiteral("  \"duration_s\": %1,\n").arg(double(lastMs + periodMs / 2) / 1000.0, 0, 'f', 3);
+    text += QStringLiteral("  \"seed\": %1,\n").arg(config.seed);
+    text += QStringLiteral("  \"noise\": %1,\n").arg(config.noise ? QStringLiteral("true") : QStringLiteral("false"));
+    text += QStringLiteral("  \"steps\": [\n") + steps.join(QStringLiteral(",\n")) + QStringLiteral("\n  ]\n}\n");
+    QSaveFile file(path);   // atomic: the old file stays whole until the new one is complete
+    if (!file.open(QIODevice::WriteOnly) || file.write(text.toUtf8()) < 0 || !file.commit()) {
+        m_warn(tr("Record scenario"), tr("Could not write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+        return false;
+    }
+    m_console->appendLine(tr("Recorded the run (%n press(es), %1 s) into %2", nullptr, presses)
+                              .arg(last.t_s, 0, 'f', 2)
+                              .arg(QDir::toNativeSeparators(path)),
+                          ConsolePanel::Kind::Event);
+    reloadTests();
+    return true;
 }
 
 } // namespace ks::app
