@@ -18,6 +18,7 @@ if(KS_BUILD_GUI)
     src/gui/sensor_panel.cpp
     src/gui/sim_view.cpp
     src/gui/workspace.cpp
+    src/gui/task_layouts.cpp
     src/gui/window_fit.cpp
     src/gui/elided_label.cpp
     src/gui/guide_window.cpp

@@ -13,6 +13,7 @@
 #include "gui/run_controller.h"
 #include "gui/sensor_panel.h"
 #include "gui/sim_view.h"
+#include "gui/task_layouts.h"
 #include "gui/window_fit.h"
 #include "gui/workspace.h"
 #include "gui/world_document.h"
@@ -78,7 +79,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     // The first start takes its size from the screen (a 1280x720 laptop gets its whole screen).
     const QScreen *scr = screen() ? screen() : QGuiApplication::primaryScreen();
     resize(initialWindowSize(scr ? scr->availableGeometry().size() : QSize()));
-    m_defaultState = saveState();   // View → Reset layout goes back to it
+    createTaskLayouts();   // after every dock exists: the as-built arrangement is each preset's base
     statusBar()->showMessage(tr("Ready"));
     if (m_worldBox->count() > 0)
         selectWorld(QStringLiteral("obstacle-front"));
@@ -262,8 +263,7 @@ void MainWindow::createActions()
     connect(trail, &QAction::toggled, m_simView, &SimView::setTrailVisible);
     m_viewMenu->addAction(tr("Fit &robot and obstacles"), m_simView, &SimView::fitWorld);
     m_viewMenu->addAction(tr("Fit whole &world"), m_simView, &SimView::fitAll);
-    m_viewMenu->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout)
-        ->setToolTip(tr("Put every panel back where it was at the first start"));
+    m_resetLayoutAction = m_viewMenu->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout);
     m_editWorldAction = m_viewMenu->addAction(tr("&Edit world"));
     m_editWorldAction->setCheckable(true);
     connect(m_editWorldAction, &QAction::toggled, this, &MainWindow::setWorldEditMode);
@@ -347,27 +347,90 @@ void MainWindow::showEvent(QShowEvent *event)
     // The default split, once the window is shown at its size (a restored layout keeps its own).
     if (!m_layoutRestored && !m_defaultSplitDone) {
         m_defaultSplitDone = true;
-        QTimer::singleShot(0, this, &MainWindow::applyDefaultSplit);
+        QTimer::singleShot(0, this, [this] { m_tasks->resetCurrent(); });
     }
+}
+
+void MainWindow::createTaskLayouts()
+{
+    using Task = TaskLayouts::Task;
+    m_tasks = new TaskLayouts(this);
+    // Edit: the editor or the chart gets the width; below it what a build says. Run: everything
+    // as built. Debug: what a stop needs. Grade: the lamps with the simulation and the timeline.
+    const QStringList below{QStringLiteral("consoleDock"), QStringLiteral("diagnosticsDock"),
+                            QStringLiteral("breakpointsDock"), QStringLiteral("deployDock"),
+                            QStringLiteral("testsDock")};
+    m_tasks->setPreset(Task::Edit, {below, {QStringLiteral("consoleDock")}});
+    QStringList all;
+    for (QDockWidget *d : findChildren<QDockWidget *>(Qt::FindDirectChildrenOnly))
+        all << d->objectName();
+    m_tasks->setPreset(Task::Run, {all, {QStringLiteral("sensorsDock"), QStringLiteral("consoleDock"),
+                                         QStringLiteral("plotsDock")}});
+    m_tasks->setPreset(Task::Debug,
+                       {{QStringLiteral("simulationDock"), QStringLiteral("sensorsDock"), QStringLiteral("statesDock"),
+                         QStringLiteral("variablesDock"), QStringLiteral("consoleDock"), QStringLiteral("whyNotDock"),
+                         QStringLiteral("breakpointsDock"), QStringLiteral("timelineDock"),
+                         QStringLiteral("testsDock")},
+                        {QStringLiteral("variablesDock"), QStringLiteral("breakpointsDock"),
+                         QStringLiteral("timelineDock")}});
+    m_tasks->setPreset(Task::Grade,
+                       {{QStringLiteral("simulationDock"), QStringLiteral("requirementsDock"),
+                         QStringLiteral("consoleDock"), QStringLiteral("diagnosticsDock"),
+                         QStringLiteral("timelineDock")},
+                        {QStringLiteral("requirementsDock"), QStringLiteral("consoleDock"),
+                         QStringLiteral("timelineDock")}});
+    m_tasks->captureBase();
+    m_tasks->setSizer([this](Task) { applyDefaultSplit(); });
+    menuBar()->setCornerWidget(m_tasks->createSwitcher(menuBar()), Qt::TopRightCorner);
+
+    QMenu *layouts = new QMenu(tr("&Layout"), this);
+    layouts->addActions(m_tasks->actions()->actions());
+    layouts->addSeparator();
+    QAction *automatic = layouts->addAction(tr("Switch &automatically"));
+    automatic->setObjectName(QStringLiteral("taskLayoutAutomatic"));
+    automatic->setCheckable(true);
+    automatic->setChecked(m_tasks->automatic());
+    automatic->setToolTip(tr("Build & Run shows the Run layout, a breakpoint stop the Debug layout, Grade the "
+                             "Grade layout, the statechart tab the Edit layout"));
+    connect(automatic, &QAction::toggled, m_tasks, &TaskLayouts::setAutomatic);
+    layouts->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout)
+        ->setToolTip(tr("Put the panels of this layout back where they were at the first start"));
+    m_viewMenu->insertMenu(m_resetLayoutAction, layouts);
+    m_viewMenu->removeAction(m_resetLayoutAction);   // it lives in the Layout menu now
+    connect(m_tasks, &TaskLayouts::taskChanged, this, [this, automatic](TaskLayouts::Task task) {
+        automatic->setChecked(m_tasks->automatic());
+        statusBar()->showMessage(tr("%1 layout").arg(TaskLayouts::title(task)), 3000);
+    });
+    // The statechart in front while nothing runs: it gets the space.
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        if (chartTabIsCurrent() && m_run->phase() == RunController::Phase::Idle)
+            m_tasks->follow(TaskLayouts::Task::Edit);
+    });
 }
 
 void MainWindow::applyDefaultSplit()
 {
     // The editor and the simulation get most of the height; the (empty) console a strip at the
-    // bottom (about 8 lines at 720 px); the simulation more width than the sensor table.
-    if (auto *sim = findChild<QDockWidget *>(QStringLiteral("simulationDock")))
-        if (auto *sensors = findChild<QDockWidget *>(QStringLiteral("sensorsDock")))
-            resizeDocks({sim, sensors}, {width() * 2 / 5, width() / 4}, Qt::Horizontal);
-    if (auto *console = findChild<QDockWidget *>(QStringLiteral("consoleDock")))
+    // bottom (about 8 lines at 720 px); the simulation more width than the panel beside it.
+    auto shown = [this](const char *name) {
+        auto *d = findChild<QDockWidget *>(QLatin1String(name), Qt::FindDirectChildrenOnly);
+        return d && d->isVisible() ? d : nullptr;
+    };
+    QDockWidget *side = nullptr;
+    for (const char *name : {"sensorsDock", "requirementsDock", "statesDock", "variablesDock"})
+        if ((side = shown(name)))
+            break;
+    if (QDockWidget *sim = shown("simulationDock"); sim && side)
+        resizeDocks({sim, side}, {width() * 2 / 5, width() / 4}, Qt::Horizontal);
+    if (QDockWidget *console = shown("consoleDock"))
         resizeDocks({console}, {std::clamp(height() / 4, 140, 260)}, Qt::Vertical);
     m_simView->fitWorld();
 }
 
 void MainWindow::resetLayout()
 {
-    restoreState(m_defaultState);
     setWorldEditMode(false);
-    applyDefaultSplit();
+    m_tasks->resetCurrent();
     statusBar()->showMessage(tr("Layout reset"), 4000);
 }
 
@@ -375,7 +438,8 @@ void MainWindow::restoreLayout()
 {
     QSettings s;
     restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
-    m_layoutRestored = restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    // Each task's layout; settings written before the task layouts had only the window's state.
+    m_layoutRestored = m_tasks->restore() || restoreState(s.value(QStringLiteral("window/state")).toByteArray());
     // A geometry saved on a larger monitor (or while a dock was too wide) is pulled onto this screen.
     if (const QScreen *scr = screen())
         setGeometry(clampToScreen(geometry(), scr->availableGeometry()));
@@ -397,7 +461,7 @@ void MainWindow::saveLayout()
         return;
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    s.setValue(QStringLiteral("window/state"), saveState());
+    m_tasks->save();
     s.setValue(QStringLiteral("workspace/last"), m_workspace->controllerPath());
     s.setValue(QStringLiteral("chart/last"), chartPath());
     s.setValue(QStringLiteral("chart/current"), chartTabIsCurrent());

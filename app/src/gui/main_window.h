@@ -53,6 +53,7 @@ class RobotLogSession;
 class RunController;
 class SensorPanel;
 class SimView;
+class TaskLayouts;
 class WorldDocument;
 class WorldEditTool;
 class Workspace;
@@ -115,8 +116,10 @@ public:
     void togglePause();
     void stepTick();
     void resetRun();
-    /** View → Reset layout: every dock back to the first start's place and split. */
+    /** View → Layout → Reset layout: the current task's docks back to their first-start place and split. */
     void resetLayout();
+    /** The per-task layouts (Edit, Run, Debug, Grade; View → Layout, Ctrl+1 ... Ctrl+4). */
+    TaskLayouts *taskLayouts() const { return m_tasks; }
     void setSpeed(double factor);  ///< 0 = as fast as possible
     /** Selects the simulation profile by name ("robot", "cybersim"); false if unknown. */
     bool selectProfile(const QString &name);
@@ -348,7 +351,9 @@ private:
     std::unique_ptr<FunctionDocument> m_codeDocument;    ///< the controller .c in the editor
     std::unique_ptr<FunctionDocument> m_worldDocument;   ///< the world shown (and edited)
     bool m_restoringBreakpoints = false;
-    QByteArray m_defaultState;   ///< the dock layout as built (View → Reset layout)
+    void createTaskLayouts();
+    TaskLayouts *m_tasks = nullptr;   ///< one dock layout per task (Edit, Run, Debug, Grade)
+    QAction *m_resetLayoutAction = nullptr;
     bool m_defaultSplitDone = false;
     bool m_playSeen = false;   ///< this run's controller has seen B0 (or driven): no first-steps hint
     bool m_layoutRestored = false;   ///< the dock layout came from QSettings (no default split)

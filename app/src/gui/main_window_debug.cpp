@@ -11,6 +11,7 @@
 #include "gui/sensor_panel.h"
 #include "gui/sim_view.h"
 #include "gui/source_debugger.h"
+#include "gui/task_layouts.h"
 #include "gui/timeline_widget.h"
 #include "gui/workspace.h"
 #include "gui/world_document.h"
@@ -116,6 +117,7 @@ void MainWindow::createDebugging()
         m_timeline->timeline()->refresh();
     });
     connect(m_debug, &DebugController::stopped, this, [this](uint32_t tick, const QString &text) {
+        m_tasks->follow(TaskLayouts::Task::Debug);
         m_console->appendLine(text, ConsolePanel::Kind::Event);
         statusBar()->showMessage(text, 8000);
         m_shownRow = -1;
@@ -175,6 +177,7 @@ void MainWindow::createDebugging()
     connect(m_source, &SourceDebugger::failed, this,
             [this](const QString &message) { m_console->appendLine(message, ConsolePanel::Kind::Error); });
     connect(m_source, &SourceDebugger::stopped, this, [this](const QString &file, int line, const QString &text) {
+        m_tasks->follow(TaskLayouts::Task::Debug);
         m_console->appendLine(tr("Stopped in the C code: %1").arg(text), ConsolePanel::Kind::Event);
         statusBar()->showMessage(text, 8000);
         if (QFileInfo(file).fileName() == QFileInfo(m_workspace->controllerPath()).fileName()) {

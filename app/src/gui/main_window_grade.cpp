@@ -9,6 +9,7 @@
 #include "gui/debug_controller.h"
 #include "gui/requirements_panel.h"
 #include "gui/run_controller.h"
+#include "gui/task_layouts.h"
 #include "gui/world_document.h"
 
 #include <QComboBox>
@@ -192,6 +193,7 @@ void MainWindow::startGrade()
     }
     const bool both = m_requirements->bothProfiles();
     m_grading = true;
+    m_tasks->follow(TaskLayouts::Task::Grade);
     m_requirements->setGradeAvailable(false, tr("Grading..."));
     m_requirements->setGradeProgress(0.0);
     m_console->appendLine(both ? tr("Grading against the '%1' suite in the robot and the CyberSim profile ...")

@@ -10,6 +10,7 @@
 #include "gui/run_controller.h"
 #include "gui/sensor_panel.h"
 #include "gui/sim_view.h"
+#include "gui/task_layouts.h"
 #include "gui/workspace.h"
 #include "gui/world_document.h"
 
@@ -105,6 +106,8 @@ void MainWindow::buildAndRun()
     m_gradePinned = false;
     m_debug->stopAtTime(-1.0, {});
     m_requirements->setNotice({});
+    if (m_tasks->current() != TaskLayouts::Task::Debug)   // a student debugging stays in Debug
+        m_tasks->follow(TaskLayouts::Task::Run);
     if (chartTabIsCurrent()) {   // the chart in front is the controller; it needs no workspace
         buildAndRunChart();
         return;
