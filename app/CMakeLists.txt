@@ -17,6 +17,7 @@ if(KS_BUILD_GUI)
     src/gui/requirements_panel.cpp
     src/gui/run_controller.cpp
     src/gui/sensor_panel.cpp
+    src/gui/fitted_columns.cpp
     src/gui/sim_view.cpp
     src/gui/workspace.cpp
     src/gui/window_fit.cpp

@@ -8,7 +8,7 @@ ks_add_gtest(test_app_gui
   SOURCES gui_test_support.cpp test_workspace.cpp test_editor.cpp test_world_edit.cpp test_run_flow.cpp
           test_requirements.cpp test_chart_tab.cpp test_chart_document.cpp test_chart_flow.cpp test_documents.cpp
           test_play_clicks.cpp test_open_file.cpp test_window_fit.cpp test_first_steps.cpp test_grade_view.cpp
-          test_plot_panel.cpp
+          test_plot_panel.cpp test_value_panels.cpp
           test_debug.cpp   # ---- debugging ----
   LIBS ks::app_gui Qt6::Test QCustomPlot::QCustomPlot)
 

@@ -1,7 +1,10 @@
 // debug_panel.cpp - state list, variables table and "Why not?" panel of the debugger.
 #include "gui/debug_panel.h"
 
+#include "gui/fitted_columns.h"
+
 #include <QHeaderView>
+#include <QRegularExpression>
 #include <QLabel>
 #include <QMenu>
 #include <QVBoxLayout>
@@ -92,37 +95,140 @@ QString StateListPanel::selectedState() const
     return items.isEmpty() ? QString() : items.front()->text(0);
 }
 
+QList<VariableValue> splitAggregate(const QString &value)
+{
+    QList<VariableValue> out;
+    const QString v = value.trimmed();
+    if (v.size() < 2 || !v.startsWith(QLatin1Char('{')) || !v.endsWith(QLatin1Char('}')))
+        return out;
+    // Split the inside at top-level commas (not inside braces or quotes).
+    QStringList parts;
+    int depth = 0, start = 1;
+    QChar quote;
+    for (int i = 1; i < v.size() - 1; ++i) {
+        const QChar c = v[i];
+        if (!quote.isNull()) {
+            if (c == QLatin1Char('\\'))
+                ++i;
+            else if (c == quote)
+                quote = QChar();
+        } else if (c == QLatin1Char('"') || c == QLatin1Char('\'')) {
+            quote = c;
+        } else if (c == QLatin1Char('{')) {
+            ++depth;
+        } else if (c == QLatin1Char('}')) {
+            --depth;
+        } else if (c == QLatin1Char(',') && depth == 0) {
+            parts << v.mid(start, i - start).trimmed();
+            start = i + 1;
+        }
+    }
+    parts << v.mid(start, v.size() - 1 - start).trimmed();
+    static const QRegularExpression named(QStringLiteral("^([A-Za-z_][A-Za-z0-9_]*) = (.*)$"),
+                                          QRegularExpression::DotMatchesEverythingOption);
+    int index = 0;
+    for (const QString &part : parts) {
+        if (part.isEmpty())
+            continue;
+        const auto m = named.match(part);
+        if (m.hasMatch())
+            out.push_back({m.captured(1), m.captured(2)});
+        else
+            out.push_back({QStringLiteral("[%1]").arg(index), part});
+        ++index;
+    }
+    return out;
+}
+
 VariablesPanel::VariablesPanel(QWidget *parent) : QTreeWidget(parent)
 {
     setColumnCount(2);
     setHeaderLabels({tr("Name"), tr("Value")});
-    setRootIsDecorated(false);
-    header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    setRootIsDecorated(true);
+    setUniformRowHeights(true);
     setToolTip(tr("The controller's state and variables on the shown tick, then every field a condition can use"));
 }
 
-void VariablesPanel::setValues(const QList<VariableValue> &values)
+void VariablesPanel::resizeEvent(QResizeEvent *event)
 {
-    // Update in place so the scroll position survives.
-    while (topLevelItemCount() > values.size())
-        delete topLevelItem(topLevelItemCount() - 1);
-    for (int i = 0; i < values.size(); ++i) {
-        QTreeWidgetItem *item = i < topLevelItemCount() ? topLevelItem(i) : new QTreeWidgetItem(this);
-        const bool changed = item->text(0) == values[i].name && item->text(1) != values[i].value;
-        item->setText(0, values[i].name);
-        item->setText(1, values[i].value);
+    QTreeWidget::resizeEvent(event);
+    fitNameValueColumns(this, columnContentWidth(this, 0, false), columnContentWidth(this, 1, true));
+}
+
+QTreeWidgetItem *VariablesPanel::node(QTreeWidgetItem *parent, const QString &path, const QString &label,
+                                      QSet<QString> &seen)
+{
+    seen.insert(path);
+    QTreeWidgetItem *item = m_items.value(path);
+    if (!item) {
+        item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(this);
+        item->setText(0, label);
+        item->setToolTip(0, path);
+        m_items.insert(path, item);
+    }
+    return item;
+}
+
+void VariablesPanel::place(QTreeWidgetItem *parent, const QString &path, const QString &label, const QString &value,
+                           QSet<QString> &seen)
+{
+    const bool existed = m_items.contains(path);
+    QTreeWidgetItem *item = node(parent, path, label, seen);
+    m_valued.insert(path);
+    const bool changed = existed && item->text(1) != value;
+    if (item->text(1) != value) {
+        item->setText(1, value);
+        item->setToolTip(1, value);
+    }
+    if (item->font(1).bold() != changed) {
         QFont f = item->font(1);
         f.setBold(changed);
         item->setFont(1, f);
     }
+    for (const VariableValue &field : splitAggregate(value))
+        place(item, path + QLatin1Char('.') + field.name, field.name, field.value, seen);
+}
+
+void VariablesPanel::setValues(const QList<VariableValue> &values)
+{
+    // Update in place so the scroll position and what is expanded survive.
+    QSet<QString> seen;
+    m_valued.clear();
+    for (const VariableValue &v : values) {
+        // A dotted name hangs under its struct's node (sensors -> buttons -> B0).
+        const QStringList parts = v.name.contains(QLatin1Char(' ')) ? QStringList{v.name}
+                                                                    : v.name.split(QLatin1Char('.'));
+        QTreeWidgetItem *parent = nullptr;
+        QString path;
+        for (int i = 0; i + 1 < parts.size(); ++i) {
+            path += (i ? QStringLiteral(".") : QString()) + parts[i];
+            const bool fresh = !m_items.contains(path);
+            parent = node(parent, path, parts[i], seen);
+            if (fresh)
+                parent->setExpanded(true);   // the row fields stay in view as before; collapse at will
+        }
+        place(parent, v.name, parts.last(), v.value, seen);
+    }
+    // Drop what this tick no longer has (children before their parents).
+    QStringList gone;
+    for (auto it = m_items.cbegin(); it != m_items.cend(); ++it)
+        if (!seen.contains(it.key()))
+            gone << it.key();
+    std::sort(gone.begin(), gone.end(), [](const QString &a, const QString &b) { return a.size() > b.size(); });
+    for (const QString &path : gone)
+        delete m_items.take(path);
+    // A struct node without a value of its own says how many fields it has.
+    for (auto it = m_items.cbegin(); it != m_items.cend(); ++it)
+        if (it.value()->childCount() > 0 && !m_valued.contains(it.key()))
+            it.value()->setText(1, it.value()->childCount() == 1 ? tr("{1 field}")
+                                                                 : tr("{%1 fields}").arg(it.value()->childCount()));
+    fitNameValueColumns(this, columnContentWidth(this, 0, false), columnContentWidth(this, 1, true));
 }
 
 QString VariablesPanel::value(const QString &name) const
 {
-    for (int i = 0; i < topLevelItemCount(); ++i)
-        if (topLevelItem(i)->text(0) == name)
-            return topLevelItem(i)->text(1);
-    return {};
+    const QTreeWidgetItem *item = m_items.value(name);
+    return item ? item->text(1) : QString();
 }
 
 WhyNotPanel::WhyNotPanel(QWidget *parent) : QWidget(parent)

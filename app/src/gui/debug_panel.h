@@ -36,15 +36,35 @@ private:
     QSet<QString> m_breakStates;
 };
 
-/** Name/value table of the controller's state, variables and every row field on the shown tick. */
+/**
+ * Name/value tree of the controller's state, variables and every row field on the shown tick.
+ * Dotted names (sensors.buttons.B0) and gdb's struct values ({x = 1, y = {z = 2}}) become
+ * expandable struct nodes; expansion and scroll position survive updates. Columns are sized to
+ * their content; a cut cell shows its full text in the tooltip.
+ */
 class VariablesPanel : public QTreeWidget {
     Q_OBJECT
 public:
     explicit VariablesPanel(QWidget *parent = nullptr);
     void setValues(const QList<VariableValue> &values);
-    /** The value shown for `name`, empty if none. */
+    /** The value shown for `name` (a struct field by its dotted path, e.g. "sensors.buttons.B0"), empty if none. */
     QString value(const QString &name) const;
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
+private:
+    /** Shows one value at `path` under `parent` (creating it), and a gdb aggregate's fields below it. */
+    void place(QTreeWidgetItem *parent, const QString &path, const QString &label, const QString &value,
+               QSet<QString> &seen);
+    QTreeWidgetItem *node(QTreeWidgetItem *parent, const QString &path, const QString &label, QSet<QString> &seen);
+
+    QHash<QString, QTreeWidgetItem *> m_items;
+    QSet<QString> m_valued;   ///< paths with a value of their own (the others are struct nodes)
 };
+
+/** The fields of a gdb aggregate value ("{a = 1, b = {c = 2}}" or "{1, 2}" as [0], [1]); empty if none. */
+QList<VariableValue> splitAggregate(const QString &value);
 
 /** "Why didn't this transition fire?": each outgoing transition of the active state with its guard's value. */
 class WhyNotPanel : public QWidget {

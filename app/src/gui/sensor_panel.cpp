@@ -1,6 +1,9 @@
 // sensor_panel.cpp - builds the field tree once, then only changes texts (cheap at 60 Hz).
 #include "gui/sensor_panel.h"
 
+#include "gui/fitted_columns.h"
+
+#include <QFontMetrics>
 #include <QHeaderView>
 
 #include <cmath>
@@ -18,11 +21,18 @@ SensorPanel::SensorPanel(QWidget *parent) : QTreeWidget(parent)
     setColumnCount(2);
     setHeaderLabels({tr("Field"), tr("Value")});
     setUniformRowHeights(true);
-    header()->setSectionResizeMode(0, QHeaderView::Interactive);
-    header()->setStretchLastSection(true);
-    setColumnWidth(0, 170);
+    setIndentation(14);   // one level of groups: a small indent leaves the names their room
     setRow(ks::sim::TraceRow{});
     expandAll();
+    m_nameWidth = columnContentWidth(this, 0, false);
+    m_valueWidth = columnContentWidth(this, 1, true);
+    fitNameValueColumns(this, m_nameWidth, m_valueWidth);
+}
+
+void SensorPanel::resizeEvent(QResizeEvent *event)
+{
+    QTreeWidget::resizeEvent(event);
+    fitNameValueColumns(this, m_nameWidth, m_valueWidth);
 }
 
 QTreeWidgetItem *SensorPanel::group(const QString &title)
@@ -46,11 +56,23 @@ void SensorPanel::set(const QString &path, const QString &value)
         // Show the last component (the tree's group says the rest); the tooltip has the C path.
         item = new QTreeWidgetItem(m_group, {path.section(QLatin1Char('.'), -1), value});
         item->setToolTip(0, path);
+        item->setToolTip(1, value);
         m_items.insert(path, item);
         return;
     }
     if (item->text(1) != value) {
         item->setText(1, value);
+        item->setToolTip(1, value);
+        if (m_nameWidth > 0) {
+            // A longer value than any before widens the value column (never narrows it: no jitter).
+            QFont bold = font();
+            bold.setBold(true);
+            const int w = QFontMetrics(bold).horizontalAdvance(value) + 12;
+            if (w > m_valueWidth) {
+                m_valueWidth = w;
+                fitNameValueColumns(this, m_nameWidth, m_valueWidth);
+            }
+        }
         QFont f = item->font(1);
         f.setBold(true);
         item->setFont(1, f);
@@ -81,7 +103,9 @@ void SensorPanel::setRow(const ks::sim::TraceRow &r)
     set(QStringLiteral("netAngle"), tr("%1 °").arg(r.netAngle));
     set(QStringLiteral("*pLeftWheelSpeed"), tr("%1 mm/s").arg(r.leftCmd_mm_s));
     set(QStringLiteral("*pRightWheelSpeed"), tr("%1 mm/s").arg(r.rightCmd_mm_s));
-    set(QStringLiteral("base command"), tr("%1 mm/s, radius %2 mm").arg(r.baseSpeed_mm_s).arg(r.baseRadius_mm));
+    // The base-control command sent to the Kobuki, as two short rows (one long value would squeeze the names).
+    set(QStringLiteral("base speed"), tr("%1 mm/s").arg(r.baseSpeed_mm_s));
+    set(QStringLiteral("base radius"), tr("%1 mm").arg(r.baseRadius_mm));
     group(tr("Accelerometer (filtered, g)"));
     set(QStringLiteral("accelAxes.x"), num(r.accel.x, 3));
     set(QStringLiteral("accelAxes.y"), num(r.accel.y, 3));

@@ -8,7 +8,10 @@
 
 namespace ks::app {
 
-/** A two-column tree (field, value) updated from the latest trace row; changed values turn bold. */
+/**
+ * A two-column tree (field, value) updated from the latest trace row; changed values turn bold.
+ * Columns are sized to their content; a cut cell shows its full text in the tooltip.
+ */
 class SensorPanel : public QTreeWidget {
     Q_OBJECT
 public:
@@ -20,6 +23,9 @@ public:
     /** The value shown for a field path such as "sensors.bumps_wheelDrops.bumpLeft"; empty if none. */
     QString value(const QString &path) const;
 
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     QTreeWidgetItem *group(const QString &title);
     void set(const QString &path, const QString &value);
@@ -27,6 +33,8 @@ private:
     QStringList m_stateNames;
     QHash<QString, QTreeWidgetItem *> m_items;
     QTreeWidgetItem *m_group = nullptr;
+    int m_nameWidth = 0;    ///< content widths (fitted_columns.h); the value width only grows
+    int m_valueWidth = 0;
 };
 
 } // namespace ks::app
