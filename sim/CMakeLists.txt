@@ -11,6 +11,7 @@ add_library(ks_sim STATIC
   src/resources.cpp
   src/robot_log.cpp
   src/scenario_conditions.cpp
+  src/scenario_coverage.cpp
   src/scenario_propose.cpp
   src/scenario_test.cpp
   src/simulation.cpp

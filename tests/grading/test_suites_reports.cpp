@@ -241,6 +241,49 @@ TEST(Reports, FailingMomentsNameTheStateFromTheControllersEnum)
         << "the autograder's output names the state too";
 }
 
+TEST(Reports, CoverageOverTheSuiteIsInEveryReport)
+{
+    GradeReport r = syntheticReport("pushy");
+    r.stateNames = {"INITIAL", "DRIVE", "TURN", "BACK_UP"};
+    r.initialState = 0;
+    // calm's runs drive, pushy's drive and turn; nothing backs up.
+    for (auto &run : r.runs) {
+        std::vector<TraceRow> rows(3);
+        rows[0].state = rows[1].state = 1;
+        rows[2].state = run.scenario == "pushy" ? 2 : 1;
+        run.coverage.stateNames = r.stateNames;
+        run.coverage.initialState = r.initialState;
+        run.coverage.add(rows);
+    }
+    Diagnostics d;
+    SuiteDef suite = *parseSuite(kMinimal, "mini.json", d);
+    summarize(suite, r);
+    EXPECT_EQ(r.coverage.statesEntered(), 3u);
+    EXPECT_EQ(r.coverage.changes.at({1, 2}), 3u) << "three pushy runs turned";
+    const std::string text = formatSummary(r);
+    EXPECT_NE(text.find("Coverage over the suite (6 runs):\n  states entered: 3 of 4 (75 %); never entered: BACK_UP\n"),
+              std::string::npos) << text;
+    EXPECT_NE(text.find("DRIVE -> TURN x3"), std::string::npos) << text;
+    EXPECT_NE(toGradescopeJson(r).find("states entered: 3 of 4 (75 %); never entered: BACK_UP"), std::string::npos)
+        << "the autograder's output has it too";
+    const std::string xml = toJUnitXml({r});
+    std::string error;
+    auto root = ks::test::XmlReader(xml).parse(&error);
+    ASSERT_TRUE(root) << error << "\n" << xml;
+    EXPECT_EQ(ks::test::checkJUnit(*root), "") << xml;
+    EXPECT_NE(xml.find("<property name=\"suite_states_never_entered\" value=\"BACK_UP\"/>"), std::string::npos) << xml;
+    // calm's own runs entered INITIAL and DRIVE only.
+    const size_t calm = xml.find(".calm\" tests=");
+    ASSERT_NE(calm, std::string::npos) << xml;
+    EXPECT_EQ(xml.find("<property name=\"states_entered\" value=\"2\"/>", calm),
+              xml.find("<property name=\"states_entered\"", calm)) << xml;
+    json::ParseError e;
+    const auto v = json::parse(toJson(r), &e);
+    ASSERT_TRUE(v) << e.message;
+    EXPECT_EQ(v->find("coverage")->find("states_entered")->number, 3);
+    EXPECT_EQ(v->find("runs")->items.at(0).find("coverage")->find("states_entered")->number, 2);
+}
+
 TEST(Reports, JUnitXmlFollowsTheSurefireSchemaAndEscapesNames)
 {
     GradeReport r = syntheticReport();

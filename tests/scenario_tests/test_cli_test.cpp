@@ -326,6 +326,31 @@ TEST_F(TestCli, ProposeForHandWrittenCSaysWhatItCanAndCannotKnow)
     }
 }
 
+TEST_F(TestCli, GradeReportsStatesAndChartTransitionsCoveredOverTheSuite)
+{
+    const fs::path json = m_dir / "g.json", junit = m_dir / "g.xml", gradescope = m_dir / "results.json";
+    const Result r = run("grade '" + kSrc + "/resources/charts/template.scxml' --seeds 1 --json '" + json.string() +
+                         "' --junit '" + junit.string() + "' --gradescope '" + gradescope.string() + "'");
+    ASSERT_TRUE(r.exit == 0 || r.exit == 1) << r.out;
+    const size_t at = r.out.find("Coverage over the suite (");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("states entered: 7 of 7 (100 %)", at), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("chart transitions taken: 7 of 7 (100 %)", at), std::string::npos) << r.out;
+    const Value v = parseJson(json);
+    const Value &cov = *v.find("coverage");
+    EXPECT_EQ(cov.find("states_percent")->number, 100);
+    EXPECT_EQ(cov.find("transitions_total")->number, 7);
+    // Per run too: the runs that never press B0 a second time leave the pause out.
+    double least = 7;
+    for (const auto &run : v.find("runs")->items)
+        least = std::min(least, run.find("coverage")->find("transitions_taken")->number);
+    EXPECT_GT(least, 0);
+    EXPECT_LT(least, 7);
+    const std::string xml = readFile(junit);
+    EXPECT_NE(xml.find("<property name=\"suite_transitions_taken\" value=\"7\"/>"), std::string::npos) << xml;
+    EXPECT_NE(readFile(gradescope).find("Coverage over the suite:\\n  states entered: 7 of 7 (100 %)"), std::string::npos);
+}
+
 TEST_F(TestCli, HelpIsListed)
 {
     Result r = run("test --help");

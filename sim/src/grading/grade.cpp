@@ -156,6 +156,14 @@ std::string shellWord(const std::string &s)
     return out + "'";
 }
 
+/** The controller's state names, its initial state and, for generated chart C, the chart (coverage). */
+void nameStates(GradeReport &report, const std::string &sourcePath)
+{
+    report.stateNames = debug::stateNamesOfFile(sourcePath);
+    report.initialState = initialStateOf(sourcePath, report.stateNames);
+    report.chart = chartModelOfGeneratedC(sourcePath, report.stateNames);
+}
+
 void executeJobs(std::vector<Job *> &jobs, int nJobs, const std::function<void(const RunRecord &)> &onRun)
 {
     std::mutex mutex;
@@ -165,6 +173,10 @@ void executeJobs(std::vector<Job *> &jobs, int nJobs, const std::function<void(c
         RunOutcome outcome = runIsolated(*job.build, job.spec);
         RunRecord rec = evaluateRun(*job.suite, *job.scenario, job.world, job.seed, outcome);
         rec.wall_s = secondsSince(t0);
+        // Read only here: the report's names are set before its jobs start.
+        rec.coverage.stateNames = job.report->stateNames;
+        rec.coverage.initialState = job.report->initialState;
+        rec.coverage.add(outcome.rows);
         std::lock_guard<std::mutex> lock(mutex);
         job.report->runs[job.slot] = std::move(rec);
         if (onRun)
@@ -187,7 +199,7 @@ GradeReport gradeBuild(const ControllerBuild &build, const SuiteDef &suite, cons
     report.compilerOutput = build.compilerOutput;
     report.compile_s = build.compileTime_s;
     // States are named in reports the way the debugger names them: from the state enum.
-    report.stateNames = debug::stateNamesOfFile(build.sourcePath);
+    nameStates(report, build.sourcePath);
     std::string workDir = options.workDir;
     const bool ownDir = workDir.empty();
     if (ownDir)
@@ -393,6 +405,7 @@ std::vector<GradeReport> gradeBatch(const std::vector<Submission> &submissions, 
                 rep.scenarios.push_back(sc);
             continue;
         }
+        nameStates(rep, builds[i].sourcePath);
         jobs[i] = prepareJobs(rep, builds[i], suite, options, dirs[i]);
         for (auto &j : jobs[i])
             all.push_back(&j);

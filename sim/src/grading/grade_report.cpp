@@ -72,6 +72,11 @@ RunRecord evaluateRun(const SuiteDef &suite, const ScenarioDef &scenario, const 
 
 void summarize(const SuiteDef &suite, GradeReport &report)
 {
+    report.coverage = Coverage{};
+    report.coverage.stateNames = report.stateNames;
+    report.coverage.initialState = report.initialState;
+    for (const auto &run : report.runs)
+        report.coverage.merge(run.coverage);
     report.requirements.clear();
     report.score = report.maxScore = 0.0;
     for (const auto &info : monitorRegistry()) {

@@ -206,6 +206,8 @@ std::string formatSummary(const GradeReport &report)
         header = true;
         out << "  " << run.scenario << " seed " << run.seed << ": " << run.message << "\n";
     }
+    out << "\nCoverage over the suite (" << report.runs.size() << " runs):\n"
+        << coverageText(report.coverage, report.chart ? &*report.chart : nullptr, "  ");
     int passed = 0;
     for (const auto &r : report.requirements)
         passed += r.verdict == Verdict::Pass;
@@ -213,6 +215,38 @@ std::string formatSummary(const GradeReport &report)
         << report.requirements.size() << " checks passed; wall " << num(report.wall_s, 2) << " s)\n";
     return out.str();
 }
+
+namespace {
+
+/** A scenario's coverage (its runs merged) and the suite's, as JUnit <properties>. */
+std::string coverageProperties(const GradeReport &rep, const std::vector<const RunRecord *> &runs)
+{
+    if (rep.stateNames.empty())
+        return {};
+    Coverage c;
+    c.stateNames = rep.stateNames;
+    c.initialState = rep.initialState;
+    for (const RunRecord *run : runs)
+        c.merge(run->coverage);
+    auto property = [](const std::string &name, const std::string &value) {
+        return "      <property name=\"" + name + "\" value=\"" + xmlEscape(value) + "\"/>\n";
+    };
+    std::string out = "    <properties>\n" + property("states_entered", std::to_string(c.statesEntered())) +
+                      property("states_declared", std::to_string(c.statesDeclared())) +
+                      property("suite_states_entered", std::to_string(rep.coverage.statesEntered()));
+    std::string never;
+    for (const auto &n : rep.coverage.neverEntered())
+        never += (never.empty() ? "" : " ") + n;
+    out += property("suite_states_never_entered", never);
+    if (rep.chart) {
+        out += property("transitions_taken", std::to_string(transitionCoverage(c, *rep.chart).takenCount())) +
+               property("transitions_total", std::to_string(rep.chart->transitions.size())) +
+               property("suite_transitions_taken", std::to_string(transitionCoverage(rep.coverage, *rep.chart).takenCount()));
+    }
+    return out + "    </properties>\n";
+}
+
+} // namespace
 
 std::string toJUnitXml(const std::vector<GradeReport> &reports)
 {
@@ -283,7 +317,7 @@ std::string toJUnitXml(const std::vector<GradeReport> &reports)
             body << "  <testsuite name=\"" << xmlEscape(rep.submission + "." + sc.name) << "\" tests=\"" << t
                  << "\" failures=\"" << f << "\" errors=\"" << e << "\" skipped=\"" << s << "\" time=\""
                  << num(st, 3) << "\">\n"
-                 << cases.str() << "  </testsuite>\n";
+                 << coverageProperties(rep, runs) << cases.str() << "  </testsuite>\n";
         }
     }
     std::ostringstream out;
@@ -309,7 +343,8 @@ std::string toGradescopeJson(const GradeReport &report)
             passed += r.verdict == Verdict::Pass;
         overall = std::to_string(passed) + " of " + std::to_string(report.requirements.size()) +
                   " requirements passed in suite '" + report.suiteName + "' (" +
-                  std::to_string(report.runs.size()) + " simulated runs).";
+                  std::to_string(report.runs.size()) + " simulated runs).\nCoverage over the suite:\n" +
+                  coverageText(report.coverage, report.chart ? &*report.chart : nullptr, "  ");
     }
     out << "{\n  \"score\": " << json::formatNumber(report.score) << ",\n"
         << "  \"execution_time\": " << json::formatNumber(std::max(0.0, report.wall_s)) << ",\n"
@@ -397,12 +432,14 @@ std::string toJson(const GradeReport &report)
         out << (i ? ",\n" : "\n") << "    {\"scenario\": " << json::quote(run.scenario) << ", \"seed\": " << run.seed
             << ", \"end\": " << json::quote(end) << ", \"message\": " << json::quote(run.message)
             << ", \"end_time_s\": " << json::formatNumber(run.endTime_s) << ", \"ticks\": " << run.ticks
-            << ", \"wall_s\": " << json::formatNumber(run.wall_s) << ", \"results\": " << runResultsJson(run);
+            << ", \"wall_s\": " << json::formatNumber(run.wall_s) << ", \"results\": " << runResultsJson(run)
+            << ", \"coverage\": " << coverageJson(run.coverage, report.chart ? &*report.chart : nullptr);
         if (run.end != RunEnd::WorkerError)
             out << ", \"reproduce\": " << json::quote(reproduceCommand(report, run.scenario, run.seed));
         out << "}";
     }
-    out << "\n  ]\n}\n";
+    out << "\n  ],\n  \"coverage\": " << coverageJson(report.coverage, report.chart ? &*report.chart : nullptr)
+        << "\n}\n";
     return out.str();
 }
 

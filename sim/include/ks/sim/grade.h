@@ -9,6 +9,7 @@
 
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/monitors.h"
+#include "ks/sim/scenario_test.h"
 #include "ks/sim/suite.h"
 
 namespace ks::sim {
@@ -24,6 +25,8 @@ struct RunRecord {
     double wall_s = 0.0;
     size_t ticks = 0;
     std::vector<MonitorResult> results;  ///< the scenario's monitors, in its order
+    /** States entered and state changes of this run (GradeReport::stateNames; empty names: none). */
+    Coverage coverage;
 };
 
 /** Where a requirement first failed. */
@@ -64,6 +67,15 @@ struct GradeReport {
     double compile_s = 0.0, wall_s = 0.0;
     /** Names of the controller's states by id, from its state enum (empty when none was found). */
     std::vector<std::string> stateNames;
+    /** The state before the first call (initialStateOf), -1 unknown; each run counts it entered. */
+    int32_t initialState = -1;
+    /** A chart's states and transitions, when the graded C was generated from one (its anchors). */
+    std::optional<ChartModel> chart;
+    /**
+     * Coverage over the whole suite (every run merged, filled by summarize): states entered, state
+     * changes, and for a chart its transitions (read off the state changes; ambiguous ones listed).
+     */
+    Coverage coverage;
 
     /** Every counted requirement passed (compiled, no failure, none left unexercised). */
     bool allPassed() const;

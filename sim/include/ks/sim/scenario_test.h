@@ -246,6 +246,23 @@ struct TransitionCoverage {
 };
 TransitionCoverage transitionCoverage(const Coverage &coverage, const ChartModel &model);
 
+/**
+ * Coverage for people, one line each, every line starting with `indent`: "states entered: 6 of 7
+ * (86 %); never entered: X", the state changes taken, and for a chart (`chart` non-null) the
+ * chart's transitions taken and the guards never true (docs/scenarios.md#coverage).
+ */
+std::string coverageText(const Coverage &coverage, const ChartModel *chart, const std::string &indent);
+/** The same as one JSON object (states_entered, ..., transitions_taken, guards_never_true, conditions). */
+std::string coverageJson(const Coverage &coverage, const ChartModel *chart);
+/** A transition's condition as the chart says it: "!sensors.buttons.B0", "after 3000 ms", "after 800 ms and g". */
+std::string conditionText(const ChartTransition &transition);
+/**
+ * Probed transitions whose condition never held: "T5 A -> B (!sensors.buttons.B0): evaluated 14
+ * times, never true" or "...: never evaluated (its source state was never active)". `probed`
+ * (optional) gets the number of probed transitions.
+ */
+std::vector<std::string> guardsNeverTrue(const Coverage &coverage, const ChartModel &chart, size_t *probed = nullptr);
+
 /** What a scenario run needs besides the build and the scenario. */
 struct TestRunOptions {
     debug::ExprOptions exprOptions;   ///< state names and controller variables (checkConditions)
