@@ -14,7 +14,8 @@ PACKAGES=(qt6-base-dev qt6-base-dev-tools libqscintilla2-qt6-dev libbox2d-dev li
   libssh-dev libgtest-dev libgmock-dev ninja-build ccache cmake g++ clang libclang-rt-14-dev
   gcc-arm-linux-gnueabi libc6-dev-armel-cross qemu-user openssh-server openssh-client
   xvfb xauth imagemagick gdb qt6-svg-dev libseccomp-dev pkg-config
-  help2man)   # man pages from --help (cmake/KsPackage.cmake)
+  help2man   # man pages from --help (cmake/KsPackage.cmake)
+  libgraphviz-dev)   # the statechart auto layout: Graphviz dot through libgvc (editor/ui/chart)
 # Only for `test-install`: the clean root (debootstrap), unpacking the Gradescope zip, reading the
 # workflow's steps, measuring (GNU time), checking the desktop files.
 INSTALL_TEST_PACKAGES=(debootstrap zip unzip python3-yaml time desktop-file-utils appstream)

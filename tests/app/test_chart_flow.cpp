@@ -8,6 +8,7 @@
 #include "gui/sim_view.h"
 #include "gui/workspace.h"
 #include "ks/editor/chart_file.h"
+#include "ks/editor/chart_layout.h"
 #include "ks/sim/world.h"
 
 #include <gtest/gtest.h>
@@ -182,6 +183,10 @@ TEST(ChartFlow, ImportCIsTheCliImportACourseStyleFileBecomesAChartARefusalNamesI
         guardKept = guardKept || (chart.node(t.source)->name == "DRIVE" && t.guard.contains("abs(netDistance"));
     EXPECT_TRUE(guardKept) << "the DRIVE -> TURN transition of the course style was not imported";
     EXPECT_TRUE(w->chartEditor()->generatedCode().ok) << "the imported chart does not generate C";
+    // An imported chart has no positions of its own: it is laid out by Graphviz, not by the old tidy layout.
+    const auto &layout = w->chartEditor()->document()->layout();
+    EXPECT_EQ(layout.nodes.size(), chart.nodes.size());
+    EXPECT_NE(layout, ks::editor::tidyLayout(chart)) << "the import was not auto laid out";
 
     const QString bad = dir.filePath("refuse_early_return.c");
     writeText(bad, readText(corpus + "refuse_early_return.c"));

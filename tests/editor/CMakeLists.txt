@@ -34,6 +34,10 @@ if(KS_BUILD_GUI AND TARGET ks_editor_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/c
   ks_add_gtest(ks_chart_editor_test
     SOURCES chart_editor_test.cpp
     LIBS ks::editor_ui Qt6::Test)
+  # The Graphviz auto layout and the readable diagram (labels, fit, tooltips).
+  ks_add_gtest(ks_chart_layout_test
+    SOURCES chart_autolayout_test.cpp
+    LIBS ks::editor_ui Qt6::Test)
 endif()
 
 # The proof of the C import: corpus controllers vs the C of their charts over the navigation suite.

@@ -15,26 +15,14 @@
 
 #include <gtest/gtest.h>
 
+#include "chart_gui_test_util.h"
+
 using namespace ks::editor;
 
 namespace {
 
-QApplication *app()
-{
-    static int argc = 1;
-    static char arg0[] = "ks_chart_editor_test";
-    static char *argv[] = {arg0, nullptr};
-    if (!qApp) {
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-        new QApplication(argc, argv);
-    }
-    return qobject_cast<QApplication *>(qApp);
-}
-
-QString chartPath(const char *name)
-{
-    return QStringLiteral(KS_TEST_SOURCE_DIR "/resources/charts/") + QLatin1String(name);
-}
+using ks::editor::test::app;
+using ks::editor::test::chartPath;
 
 class ChartEditorTest : public ::testing::Test {
 protected:

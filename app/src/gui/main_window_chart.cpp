@@ -479,7 +479,8 @@ bool MainWindow::importC(const QString &cPath)
         m_chartFile->discardRecovery();
     m_chartFile->close();
     QString error;
-    if (!editor->loadBytes(ks::editor::serializeChart(result.chart, result.layout), QString(), &error)) {
+    // Without positions: the editor lays the imported chart out with Graphviz (chart_autolayout.h).
+    if (!editor->loadBytes(ks::editor::serializeChart(result.chart, ks::editor::Layout{}), QString(), &error)) {
         m_warn(tr("Import C"), error);
         return false;
     }

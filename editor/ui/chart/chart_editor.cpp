@@ -1,6 +1,7 @@
 // chart_editor.cpp - the chart editor widget: tools, palette, view, property panel, findings, generated C.
 #include "chart_editor.h"
 
+#include "chart_autolayout.h"
 #include "chart_scene.h"
 
 #include "ks/editor/chart_file.h"
@@ -110,9 +111,14 @@ bool exportScene(ChartScene *scene, const QString &path, const QString &title, Q
 
 } // namespace
 
-/** The view: Ctrl+wheel zooms; palette items can be dropped onto it. */
+/**
+ * The view: Ctrl+wheel zooms; palette items can be dropped onto it. Until the student zooms, the
+ * chart is fitted again whenever the view changes size (it opens fitted once it is shown).
+ */
 class ChartView : public QGraphicsView {
 public:
+    bool fitting = true;   ///< false once the student zoomed by hand; Fit sets it again
+    std::function<void()> refit;
     ChartView(ChartScene *s, QWidget *parent) : QGraphicsView(s, parent), m_scene(s)
     {
         setAcceptDrops(true);
@@ -126,10 +132,17 @@ protected:
     {
         if (e->modifiers() & Qt::ControlModifier) {
             const double f = e->angleDelta().y() > 0 ? 1.15 : 1 / 1.15;
+            fitting = false;
             scale(f, f);
             return;
         }
         QGraphicsView::wheelEvent(e);
+    }
+    void resizeEvent(QResizeEvent *e) override
+    {
+        QGraphicsView::resizeEvent(e);
+        if (fitting && refit)
+            refit();
     }
     void dragEnterEvent(QDragEnterEvent *e) override
     {
@@ -275,8 +288,9 @@ void ChartEditor::buildUi()
     action(tr("Copy"), QKeySequence::Copy, [this] { copySelection(); });
     action(tr("Paste"), QKeySequence::Paste, [this] { paste(); });
     bar->addSeparator();
-    action(tr("Tidy"), QKeySequence(Qt::CTRL | Qt::Key_L), [this] { tidyLayout(); })
-        ->setToolTip(tr("Lay the chart out once (undoable)"));
+    action(tr("Auto layout"), QKeySequence(Qt::CTRL | Qt::Key_L), [this] { autoLayout(); })
+        ->setToolTip(tr("Lay the whole chart out automatically with Graphviz dot (undoable; your own layout "
+                        "is kept until you ask)"));
     action(tr("Zoom +"), QKeySequence::ZoomIn, [this] { zoomBy(1.25); });
     action(tr("Zoom -"), QKeySequence::ZoomOut, [this] { zoomBy(0.8); });
     action(tr("Fit"), QKeySequence(Qt::CTRL | Qt::Key_0), [this] { zoomToFit(); });
@@ -288,7 +302,9 @@ void ChartEditor::buildUi()
     m_panelsAction->setCheckable(true);
     m_panelsAction->setChecked(true);
     m_panelsAction->setToolTip(tr("Show the palette, the properties and the generated C beside the diagram"));
-    connect(m_panelsAction, &QAction::toggled, this, [this](bool on) { setCompact(!on); });
+    connect(m_panelsAction, &QAction::toggled, this, [this](bool on) { showPanels(on); });
+    // A click on Panels is the student's choice: from then on the width no longer decides.
+    connect(m_panelsAction, &QAction::triggered, this, [this] { m_panelsAuto = false; });
 
     auto *split = new QSplitter(Qt::Horizontal, this);
     top->addWidget(split, 1);
@@ -307,6 +323,7 @@ void ChartEditor::buildUi()
 
     auto *centre = new QSplitter(Qt::Vertical, split);
     m_view = new ChartView(m_scene, centre);
+    m_view->refit = [this] { fitView(); };
     m_view->setContextMenuPolicy(Qt::CustomContextMenu);
     connect(m_view, &QWidget::customContextMenuRequested, this, [this](const QPoint &pos) {
         const QString id = m_scene->elementAt(m_view->mapToScene(pos));
@@ -328,6 +345,7 @@ void ChartEditor::buildUi()
     centre->addWidget(m_diagList);
     centre->setStretchFactor(0, 4);
     centre->setStretchFactor(1, 1);
+    centre->setSizes({1000, 90});   // the findings are marked on the diagram too; the list stays short
     connect(m_diagList, &QListWidget::itemActivated, this,
             [this](QListWidgetItem *it) { selectElement(it->data(Qt::UserRole).toString()); });
     connect(m_diagList, &QListWidget::itemClicked, this,
@@ -541,7 +559,14 @@ bool ChartEditor::apply(const ChartLoadResult &r, const QString &path, QString *
         }
         return false;
     }
-    m_doc->reset(r.chart, completeLayout(r.chart, r.layout), path);
+    // A chart without any positions (written by hand or by another tool, or just imported) is laid
+    // out automatically; a chart with positions keeps them (the student's own layout).
+    Layout layout = r.layout;
+    if (layout.nodes.isEmpty() && !r.chart.nodes.isEmpty()) {
+        const AutoLayoutResult a = ks::editor::autoLayout(r.chart);
+        layout = a.layout;
+    }
+    m_doc->reset(r.chart, completeLayout(r.chart, layout), path);
     m_compileDiagnostics.clear();
     zoomToFit();
     return true;
@@ -564,11 +589,26 @@ void ChartEditor::setActiveState(const QString &id)
 
 void ChartEditor::setCompact(bool compact)
 {
-    if (m_panelsAction->isChecked() == compact)
-        m_panelsAction->setChecked(!compact);   // comes back here through toggled
-    m_palette->setVisible(!compact);
-    m_side->setVisible(!compact);
-    m_diagList->setVisible(!compact);
+    m_panelsAuto = false;
+    showPanels(!compact);
+}
+
+void ChartEditor::showPanels(bool on)
+{
+    if (m_panelsAction->isChecked() != on)
+        m_panelsAction->setChecked(on);   // comes back here through toggled
+    m_palette->setVisible(on);
+    m_side->setVisible(on);
+    m_diagList->setVisible(on);
+}
+
+void ChartEditor::resizeEvent(QResizeEvent *e)
+{
+    QWidget::resizeEvent(e);
+    // Narrow (a laptop with the simulation beside the chart): the diagram gets the whole width
+    // until the student shows the panels ("Panels").
+    if (m_panelsAuto)
+        showPanels(width() >= kPanelsFromWidth);
 }
 
 bool ChartEditor::isCompact() const { return m_side->isHidden(); }
@@ -644,8 +684,21 @@ void ChartEditor::commitRename()
 
 void ChartEditor::tidyLayout()
 {
-    m_doc->setLayout(ks::editor::tidyLayout(m_doc->chart()), tr("Tidy layout"));
+    autoLayout();
+}
+
+bool ChartEditor::autoLayout()
+{
+    const QSizeF room = m_view->viewport()->size().width() > 200 ? QSizeF(m_view->viewport()->size())
+                                                                 : QSizeF(1200, 560);
+    const AutoLayoutResult r = ks::editor::autoLayout(m_doc->chart(), room);
+    m_doc->setLayout(r.layout, tr("Auto layout"));
     zoomToFit();
+    if (!r.ok)
+        refreshDiagnostics({ChartDiagnostic{Severity::Warning, m_doc->filePath(), 0, 0, QString(), QString(),
+                                            r.error + tr(" - the simple layered layout was used instead"),
+                                            QString(), QStringLiteral("layout")}});
+    return r.ok;
 }
 
 void ChartEditor::checkCompiles()
@@ -686,14 +739,29 @@ void ChartEditor::deleteSelection()
 
 void ChartEditor::zoomBy(double factor)
 {
+    m_view->fitting = false;
     m_view->scale(factor, factor);
 }
 
 void ChartEditor::zoomToFit()
 {
+    m_view->fitting = true;
+    fitView();
+}
+
+void ChartEditor::fitView()
+{
+    // Never larger than zoom 1 (the fonts' own size); smaller only when the chart does not fit.
     m_view->fitInView(m_scene->chartBounds(), Qt::KeepAspectRatio);
-    if (m_view->transform().m11() > 1.0)
+    if (m_view->transform().m11() > 1.0) {
         m_view->setTransform(QTransform());
+        m_view->centerOn(m_scene->chartBounds().center());
+    }
+}
+
+double ChartEditor::zoom() const
+{
+    return m_view->transform().m11();
 }
 
 void ChartEditor::onSemanticsChanged()

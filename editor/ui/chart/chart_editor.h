@@ -33,6 +33,8 @@ struct ChartLoadResult;
 class ChartEditor : public QWidget {
     Q_OBJECT
 public:
+    /** Below this width the panels start hidden (the diagram needs the room more). */
+    static constexpr int kPanelsFromWidth = 1000;
     explicit ChartEditor(QWidget *parent = nullptr);
     ~ChartEditor() override;
 
@@ -74,7 +76,10 @@ public slots:
      * highlight stays while the run is stopped when duration_ms is 0.
      */
     void flashTransition(const QString &id, int duration_ms = 700);
-    /** Diagram only (palette, properties and generated C hidden), e.g. while debugging; "Panels" toggles. */
+    /**
+     * Diagram only (palette, properties and generated C hidden), e.g. while debugging; "Panels"
+     * toggles. Until either is used, the editor is compact while narrower than kPanelsFromWidth.
+     */
     void setCompact(bool compact);
     bool isCompact() const;
     /** States and transitions with a debugger breakpoint (drawn with a marker dot). */
@@ -84,14 +89,25 @@ public slots:
     /** Selects the element generated at a line of the C code. */
     void selectElementAtGeneratedLine(int line);
     void startRename(const QString &id);
+    /** Same as autoLayout() (the older name of the toolbar's layout command). */
     void tidyLayout();
+    /**
+     * Lays the whole chart out with Graphviz dot (undoable, "Auto layout", Ctrl+L); false (and a
+     * finding) when dot failed and the simple layered layout was used.
+     */
+    bool autoLayout();
     /** Compiles the generated C (cc -fsyntax-only) and marks the elements with errors. */
     void checkCompiles();
     void copySelection();
     void paste();
     void deleteSelection();
     void zoomBy(double factor);
+    /** Fits the chart into the view (never above zoom 1) and keeps it fitted while the view resizes. */
     void zoomToFit();
+
+public:
+    /** The view's zoom (1 = the diagram's fonts at their point size). */
+    double zoom() const;
 
 signals:
     void selectionChanged(const QStringList &ids);
@@ -104,6 +120,9 @@ signals:
 
 private:
     void buildUi();
+    void fitView();
+    void showPanels(bool on);
+    void resizeEvent(QResizeEvent *e) override;
     void onSemanticsChanged();
     void onSelection(const QStringList &ids);
     void refreshProperties();
@@ -131,6 +150,7 @@ private:
     QWidget *m_palette = nullptr;
     QWidget *m_side = nullptr;
     QAction *m_panelsAction = nullptr;
+    bool m_panelsAuto = true;
     QAction *m_undoAction = nullptr;
     QAction *m_redoAction = nullptr;
     codegen::GeneratedCode m_code;

@@ -1,6 +1,7 @@
 // chart_scene.cpp - diagram items (states, pseudo-states, transitions) and the mouse tools.
 #include "chart_scene.h"
 
+#include "chart_geometry.h"
 #include "ks/editor/chart_layout.h"
 
 #include <QGraphicsItem>
@@ -58,9 +59,8 @@ public:
             p->setBrush(Qt::white);
             p->drawEllipse(rect);
             p->setPen(kInk);
-            QFont f = p->font();
-            f.setBold(true);
-            f.setPointSizeF(9);
+            QFont f = chartTitleFont();
+            f.setPointSizeF(10);
             p->setFont(f);
             p->drawText(rect, Qt::AlignCenter, QStringLiteral("H"));
             return;
@@ -71,9 +71,7 @@ public:
                     : composite ? QColor(246, 248, 252)
                                 : QColor(255, 255, 250));
         p->drawRoundedRect(rect, 10, 10);
-        QFont f = p->font();
-        f.setBold(true);
-        f.setPointSizeF(9.5);
+        const QFont f = chartTitleFont();
         p->setFont(f);
         p->setPen(kInk);
         const QRectF titleRect(rect.left() + 8, rect.top() + 4, rect.width() - 16, kTitleHeight - 8);
@@ -85,10 +83,7 @@ public:
                         QPointF(rect.right(), rect.top() + kTitleHeight - 4));
         }
         if (!body.isEmpty() && !composite) {
-            QFont small = p->font();
-            small.setBold(false);
-            small.setPointSizeF(7.5);
-            p->setFont(small);
+            p->setFont(chartBodyFont());
             p->setPen(QColor(90, 90, 90));
             p->drawText(rect.adjusted(8, kTitleHeight - 6, -8, -4), Qt::AlignLeft | Qt::AlignTop, body);
         }
@@ -125,13 +120,8 @@ public:
     QPointF labelPos, priorityPos;
 
     int type() const override { return kEdgeType; }
-    QRectF labelRect() const
-    {
-        QFont f;
-        f.setPointSizeF(8);
-        const QRectF r = QFontMetricsF(f).boundingRect(QRectF(0, 0, 260, 200), Qt::TextWordWrap, label);
-        return QRectF(labelPos - QPointF(r.width() / 2, r.height() / 2), r.size()).adjusted(-3, -1, 3, 1);
-    }
+    QRectF labelRect() const { return labelBox(label, labelPos); }
+    QRectF priorityRect() const { return showPriority ? priorityBox(priorityPos) : QRectF(); }
     QRectF boundingRect() const override
     {
         return path.boundingRect().united(arrow.boundingRect()).united(labelRect()).adjusted(-12, -12, 12, 12);
@@ -153,9 +143,7 @@ public:
         p->drawPath(path);
         p->setBrush(c);
         p->drawPolygon(arrow);
-        QFont f = p->font();
-        f.setPointSizeF(8);
-        p->setFont(f);
+        p->setFont(chartLabelFont());
         if (!label.isEmpty()) {
             const QRectF r = labelRect();
             p->setPen(Qt::NoPen);
@@ -165,7 +153,7 @@ public:
             p->drawText(r, Qt::AlignCenter | Qt::TextWordWrap, label);
         }
         if (showPriority) {
-            const QRectF b(priorityPos - QPointF(7, 7), QSizeF(14, 14));
+            const QRectF b = priorityRect();
             p->setPen(QPen(c, 1));
             p->setBrush(Qt::white);
             p->drawEllipse(b);
@@ -179,38 +167,6 @@ public:
         }
     }
 };
-
-// Where the segment from the rectangle's centre towards `toward` leaves the shape.
-QPointF borderPoint(const QRectF &r, bool ellipse, const QPointF &toward)
-{
-    const QPointF c = r.center();
-    const QPointF d = toward - c;
-    if (qFuzzyIsNull(d.x()) && qFuzzyIsNull(d.y()))
-        return c;
-    if (ellipse) {
-        const double len = std::hypot(d.x(), d.y());
-        return c + d / len * (r.width() / 2);
-    }
-    const double sx = std::fabs(d.x()) > 1e-9 ? (r.width() / 2) / std::fabs(d.x()) : 1e9;
-    const double sy = std::fabs(d.y()) > 1e-9 ? (r.height() / 2) / std::fabs(d.y()) : 1e9;
-    return c + d * std::min(sx, sy);
-}
-
-QPolygonF arrowHead(const QPointF &tip, const QPointF &from)
-{
-    const QPointF d = tip - from;
-    const double len = std::hypot(d.x(), d.y());
-    if (len < 1e-6)
-        return {};
-    const QPointF u = d / len, n(-u.y(), u.x());
-    return QPolygonF({tip, tip - u * 10 + n * 4.5, tip - u * 10 - n * 4.5});
-}
-
-QString shortText(const QString &s, int max)
-{
-    const QString t = s.simplified();
-    return t.size() > max ? t.left(max - 1) + QChar(0x2026) : t;
-}
 
 } // namespace
 
@@ -302,98 +258,54 @@ void ChartScene::rebuild()
         it->kind = n.kind;
         it->title = n.name;
         it->composite = c.isComposite(n.id);
-        it->rect = l.nodes.value(n.id, QRectF(0, 0, n.kind == NodeKind::State ? kStateWidth : kPseudoSize,
-                                              n.kind == NodeKind::State ? kStateHeight : kPseudoSize));
-        QStringList body;
-        if (!n.entry.trimmed().isEmpty())
-            body << QStringLiteral("entry: ") + shortText(n.entry, 40);
-        if (!n.during.trimmed().isEmpty())
-            body << QStringLiteral("during: ") + shortText(n.during, 40);
-        if (!n.exit.trimmed().isEmpty())
-            body << QStringLiteral("exit: ") + shortText(n.exit, 40);
-        it->body = body.join(QLatin1Char('\n'));
+        it->rect = nodeRect(l, n);
+        it->body = stateBody(n);
         it->selected = m_selection.contains(n.id);
         it->active = n.id == m_active || (!m_active.isEmpty() && c.ancestors(m_active).contains(n.id));
         it->activeLeaf = n.id == m_active;
         it->mark = m_marks.contains(n.id) ? (m_markIsError.value(n.id) ? 2 : 1) : 0;
         it->breakpoint = m_breakMarks.contains(n.id);
         it->setZValue(c.ancestors(n.id).size() * 2 + (n.kind == NodeKind::State ? 0 : 1));
-        if (it->mark)
-            it->setToolTip(m_marks.value(n.id).join(QLatin1Char('\n')));
-        else if (!n.comment.isEmpty())
-            it->setToolTip(n.comment);
+        // Hovering shows the findings and the full entry/during/exit (the diagram elides them).
+        QStringList tip = m_marks.value(n.id);
+        if (const QString full = stateToolTip(n); !full.isEmpty())
+            tip << full;
+        if (!tip.isEmpty())
+            it->setToolTip(QStringLiteral("%1\n%2").arg(n.name, tip.join(QLatin1Char('\n'))));
         addItem(it);
         nodes.insert(n.id, it);
     }
     for (const auto &t : c.transitions) {
-        NodeItem *s = nodes.value(t.source);
-        NodeItem *d = nodes.value(t.target);
-        if (!s || !d)
+        const EdgeGeometry g = edgeGeometry(c, l, t);
+        if (!g.ok)
             continue;
         auto *e = new EdgeItem;
         e->id = t.id;
         e->priority = t.priority;
-        e->showPriority = s->kind == NodeKind::State;
+        e->showPriority = g.showPriority;
         e->selected = m_selection.contains(t.id);
         e->mark = m_marks.contains(t.id) ? (m_markIsError.value(t.id) ? 2 : 1) : 0;
         e->flash = t.id == m_flash;
         e->breakpoint = m_breakMarks.contains(t.id);
-        QStringList parts;
-        if (t.after_ms > 0)
-            parts << QStringLiteral("after(%1 ms)").arg(t.after_ms);
-        if (!t.guard.trimmed().isEmpty())
-            parts << QStringLiteral("[%1]").arg(shortText(t.guard, 36));
-        QString label = parts.join(QLatin1Char(' '));
-        if (!t.action.trimmed().isEmpty())
-            label += (label.isEmpty() ? QString() : QStringLiteral("\n")) + QStringLiteral("/ ") + shortText(t.action, 30);
-        e->label = label;
-        const bool sEll = s->kind != NodeKind::State, dEll = d->kind != NodeKind::State;
-        if (t.source == t.target) {
-            const QPointF a = s->rect.topRight() + QPointF(-30, 0);
-            const QPointF b = s->rect.topRight() + QPointF(0, 20);
-            QPainterPath p(a);
-            p.cubicTo(a + QPointF(0, -45), b + QPointF(45, 0), b);
-            e->path = p;
-            e->arrow = arrowHead(b, b + QPointF(20, -6));
-            e->labelPos = s->rect.topRight() + QPointF(30, -30);
-            e->priorityPos = a + QPointF(0, -12);
-        } else {
-            // Two transitions between the same pair are drawn side by side.
-            bool reverse = false;
-            for (const auto &o : c.transitions)
-                reverse = reverse || (o.source == t.target && o.target == t.source);
-            QPointF sc = s->rect.center(), dc = d->rect.center();
-            const bool nested = c.ancestors(t.target).contains(t.source) || c.ancestors(t.source).contains(t.target);
-            if (nested) // into/out of an enclosing state: start from its top edge
-                (c.ancestors(t.target).contains(t.source) ? sc : dc) =
-                    QPointF((c.ancestors(t.target).contains(t.source) ? dc : sc).x(),
-                            (c.ancestors(t.target).contains(t.source) ? s->rect : d->rect).top());
-            QPointF off;
-            if (reverse) {
-                const QPointF dd = dc - sc;
-                const double len = std::max(1.0, std::hypot(dd.x(), dd.y()));
-                off = QPointF(-dd.y(), dd.x()) / len * 7.0;
-            }
-            const QPointF a = nested && c.ancestors(t.target).contains(t.source) ? sc + off
-                                                                                 : borderPoint(s->rect, sEll, dc + off) + off;
-            const QPointF b = nested && c.ancestors(t.source).contains(t.target) ? dc + off
-                                                                                 : borderPoint(d->rect, dEll, sc + off) + off;
-            QPainterPath p(a);
-            p.lineTo(b);
-            e->path = p;
-            e->arrow = arrowHead(b, a);
-            // Opposite transitions put their labels nearer their own source, on their own side.
-            const QPointF mid = reverse ? a + (b - a) * 0.4 : (a + b) / 2;
-            e->labelPos = mid + l.labels.value(t.id) + off * 3.0;
-            const QPointF u = (b - a) / std::max(1.0, std::hypot((b - a).x(), (b - a).y()));
-            e->priorityPos = a + u * 16 + QPointF(-u.y(), u.x()) * 9;
-        }
+        e->label = transitionLabel(t);
+        e->path = g.path;
+        e->arrow = g.arrow;
+        e->labelPos = g.labelPos;
+        e->priorityPos = g.priorityPos;
         e->setZValue(1000);
-        if (e->mark)
-            e->setToolTip(m_marks.value(t.id).join(QLatin1Char('\n')));
+        // Hovering shows the findings and the full guard and action (the label wraps and elides them).
+        QStringList tip = m_marks.value(t.id);
+        if (const QString full = transitionToolTip(t); !full.isEmpty())
+            tip << full;
+        if (!tip.isEmpty())
+            e->setToolTip(tip.join(QLatin1Char('\n')));
         addItem(e);
     }
-    setSceneRect(chartBounds().united(QRectF(0, 0, 800, 600)));
+    // Room to draw around the chart, centred on it: a view that shows the whole scene centres the
+    // chart (a fitted chart is not pushed off to one side).
+    const QRectF b = chartBounds();
+    const QPointF half(std::max(b.width() / 2 + 400, 600.0), std::max(b.height() / 2 + 300, 450.0));
+    setSceneRect(QRectF(b.center() - half, b.center() + half));
     if (selectionShrank)
         emit selectionChangedIds(m_selection);
 }
@@ -405,6 +317,39 @@ QRectF ChartScene::chartBounds() const
         if (it->type() == kNodeType || it->type() == kEdgeType)
             r = r.united(it->sceneBoundingRect());
     return r.isNull() ? QRectF(0, 0, 200, 100) : r.adjusted(-20, -20, 20, 20);
+}
+
+QRectF ChartScene::priorityRectOf(const QString &id) const
+{
+    for (QGraphicsItem *it : items())
+        if (it->type() == kEdgeType && static_cast<EdgeItem *>(it)->id == id)
+            return static_cast<EdgeItem *>(it)->priorityRect();
+    return {};
+}
+
+QRectF ChartScene::labelRectOf(const QString &id) const
+{
+    for (QGraphicsItem *it : items())
+        if (it->type() == kEdgeType && static_cast<EdgeItem *>(it)->id == id)
+            return static_cast<EdgeItem *>(it)->labelRect();
+    return {};
+}
+
+QString ChartScene::labelTextOf(const QString &id) const
+{
+    for (QGraphicsItem *it : items())
+        if (it->type() == kEdgeType && static_cast<EdgeItem *>(it)->id == id)
+            return static_cast<EdgeItem *>(it)->label;
+    return {};
+}
+
+QString ChartScene::toolTipOf(const QString &id) const
+{
+    for (QGraphicsItem *it : items())
+        if ((it->type() == kEdgeType && static_cast<EdgeItem *>(it)->id == id) ||
+            (it->type() == kNodeType && static_cast<NodeItem *>(it)->id == id))
+            return it->toolTip();
+    return {};
 }
 
 QPointF ChartScene::anchorOf(const QString &id) const

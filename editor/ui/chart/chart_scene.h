@@ -51,6 +51,14 @@ public:
     void setDiagnostics(const ChartDiagnostics &d);
     /** Scene position of an element's centre (node) or label (transition). */
     QPointF anchorOf(const QString &id) const;
+    /** Box of a transition's label as drawn (scene coordinates); empty for an unknown id. */
+    QRectF labelRectOf(const QString &id) const;
+    /** The priority badge of a transition (empty for one from a pseudo-state). */
+    QRectF priorityRectOf(const QString &id) const;
+    /** The (wrapped, elided) label text drawn on a transition. */
+    QString labelTextOf(const QString &id) const;
+    /** The tooltip shown when hovering an element (full guard/action, entry/during/exit, findings). */
+    QString toolTipOf(const QString &id) const;
     /** The node id under a scene point (innermost), or empty. */
     QString nodeAt(const QPointF &p) const;
     /** The element id (node or transition) under a scene point, or empty. */
