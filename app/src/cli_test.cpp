@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "ks/sim/debug/state_probe.h"
 #include "ks/sim/isolated_run.h"
 #include "ks/sim/reports.h"
+#include "ks/sim/scenario_propose.h"
 #include "ks/sim/scenario_test.h"
 
 namespace fs = std::filesystem;
@@ -73,6 +75,36 @@ void superstatesEntered(const Coverage &c, const ChartModel *chart, std::vector<
     }
 }
 
+/** A probed transition's condition, as the chart says it: "!sensors.buttons.B0", "after 3000 ms". */
+std::string conditionText(const ChartTransition &t)
+{
+    std::string timer = t.after_s >= 0 ? "after " + num(t.after_s * 1000.0, 0) + " ms" : std::string();
+    if (t.guard.empty())
+        return timer;
+    return timer.empty() ? t.guard : timer + " and " + t.guard;
+}
+
+/** Probed transitions whose condition never held: "T5 A -> B (!sensors.buttons.B0): evaluated 14 times". */
+std::vector<std::string> guardsNeverTrue(const Coverage &c, const ChartModel &chart, size_t *probed = nullptr)
+{
+    std::vector<std::string> out;
+    size_t n = 0;
+    for (size_t i = 0; i < chart.transitions.size() && i < c.conditionProbed.size(); ++i) {
+        if (!c.conditionProbed[i])
+            continue;
+        ++n;
+        if (c.conditionHeld[i])
+            continue;
+        const ChartTransition &t = chart.transitions[i];
+        out.push_back(t.id + " " + t.label + " (" + conditionText(t) + "): " +
+                      (c.conditionEvaluated[i] ? "evaluated " + std::to_string(c.conditionEvaluated[i]) + " times, never true"
+                                               : std::string("never evaluated (its source state was never active)")));
+    }
+    if (probed)
+        *probed = n;
+    return out;
+}
+
 /** Human-readable coverage lines (indented). */
 void printCoverage(std::ostream &out, const Coverage &c, const ChartModel *chart, const std::string &indent)
 {
@@ -118,6 +150,14 @@ void printCoverage(std::ostream &out, const Coverage &c, const ChartModel *chart
         out << '\n';
         for (const auto &a : t.ambiguous)
             out << indent << "  (a state change two transitions explain, counted for neither: " << a << ")\n";
+        size_t probed = 0;
+        const auto falseGuards = guardsNeverTrue(c, *chart, &probed);
+        if (probed) {
+            out << indent << "guards never true: " << falseGuards.size() << " of " << probed
+                << " (conditions checked at every call that evaluated them)\n";
+            for (const auto &g : falseGuards)
+                out << indent << "  " << g << '\n';
+        }
     }
 }
 
@@ -163,6 +203,20 @@ std::string coverageJson(const Coverage &c, const ChartModel *chart)
           << (chart->transitions.empty() ? "null" : num(100.0 * double(t.takenCount()) / double(chart->transitions.size()), 1))
           << ", \"transitions_taken_list\": " << list(taken) << ", \"transitions_never_taken\": " << list(notTaken)
           << ", \"transitions_ambiguous\": " << list(t.ambiguous);
+        size_t probed = 0;
+        const auto falseGuards = guardsNeverTrue(c, *chart, &probed);
+        j << ", \"guards_probed\": " << probed << ", \"guards_never_true\": " << list(falseGuards) << ", \"conditions\": [";
+        bool firstCond = true;
+        for (size_t i = 0; i < chart->transitions.size() && i < c.conditionProbed.size(); ++i) {
+            if (!c.conditionProbed[i])
+                continue;
+            const ChartTransition &tr = chart->transitions[i];
+            j << (firstCond ? "" : ", ") << "{\"id\": " << jsonString(tr.id) << ", \"label\": " << jsonString(tr.label)
+              << ", \"condition\": " << jsonString(conditionText(tr)) << ", \"evaluated\": " << c.conditionEvaluated[i]
+              << ", \"held\": " << c.conditionHeld[i] << "}";
+            firstCond = false;
+        }
+        j << "]";
     }
     j << "}";
     return j.str();
@@ -237,6 +291,14 @@ std::string toJUnit(const std::vector<Ran> &ran, const Coverage &total, const Ch
               << "      <property name=\"transitions_total\" value=\"" << chart->transitions.size() << "\"/>\n"
               << "      <property name=\"suite_transitions_taken\" value=\"" << transitionCoverage(total, *chart).takenCount()
               << "\"/>\n";
+        if (chart && !res.coverage.conditionProbed.empty()) {
+            std::string ids;
+            for (const auto &g : guardsNeverTrue(total, *chart))
+                ids += (ids.empty() ? "" : " ") + g.substr(0, g.find(' '));
+            x << "      <property name=\"guards_never_true\" value=\"" << guardsNeverTrue(res.coverage, *chart).size()
+              << "\"/>\n"
+              << "      <property name=\"suite_guards_never_true\" value=\"" << xmlEscape(ids) << "\"/>\n";
+        }
         x
           << "    </properties>\n";
         for (size_t k = 0; k < r.scenario.steps.size() && k < res.steps.size(); ++k) {
@@ -286,8 +348,91 @@ struct Built {
     debug::ExprOptions names;
     int32_t initialState = -1;
     std::optional<ChartModel> chart;   ///< a statechart's states and transitions (from the generated C)
+    std::optional<ConditionProbe> probe;   ///< the chart's condition probe, when `build` was made from it
     bool ok = false;
 };
+
+/**
+ * A chart is built with its condition probe (instrumentConditions), written beside the generated
+ * C in a folder of its own; when that cannot be made, b.probe stays empty and the plain C is built.
+ */
+void buildWithConditionProbe(Built &b)
+{
+    std::ifstream in(b.source->cPath(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string error;
+    std::optional<ConditionProbe> probe = instrumentConditions(text.str(), *b.chart, &error);
+    if (!probe || probe->variables.empty() || probe->variables.size() > kMaxRowVariables / 2)
+        return;
+    const fs::path dir = fs::path(b.source->cPath()).parent_path() / "condition-probe";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::string path = (dir / fs::path(b.source->cPath()).filename()).string();
+    if (ec || !writeTextFile(path, probe->source, &error))
+        return;
+    ControllerBuild build = buildController(path);
+    if (!build.ok) {
+        discardBuild(build);
+        return;
+    }
+    b.build = std::move(build);
+    b.probe = std::move(probe);
+}
+
+/**
+ * `test --propose DIR`: the skeletons for what `covered` left out, written into DIR (created);
+ * an existing file is kept and the skeleton goes to NAME-2.scenario.json. False on a write error.
+ */
+bool writeProposals(const std::string &dir, const std::string &controller, const Coverage &covered,
+                    const ChartModel *chart, KsProfile profile, int32_t initialState)
+{
+    std::cout << "\nproposals (test --propose " << dir << "):\n";
+    if (covered.statesDeclared() == 0) {
+        std::cout << "  " << controller << " declares no state enum: nothing to propose\n";
+        return true;
+    }
+    ProposeOptions o;
+    o.stateNames = covered.stateNames;
+    o.initialState = initialState >= 0 ? initialState : 0;
+    o.profile = profile;
+    o.period_s = controlPeriod(profile);
+    const ProposeResult proposed = chart ? proposeScenarios(*chart, covered, o) : proposeForStates(covered, o);
+    if (!chart)
+        std::cout << "  " << controller << " is hand-written C: without a chart its transitions are not known, only the\n"
+                  << "  states of its enum; each never-entered state gets a skeleton with one \"todo\" expectation\n"
+                  << "  (write the presses and injections that lead there yourself)\n";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+        std::cerr << "kobuki-studio test: --propose " << dir << ": " << ec.message() << '\n';
+        return false;
+    }
+    for (const auto &sc : proposed.scenarios) {
+        fs::path file = fs::path(dir) / (sc.name + ".scenario.json");
+        for (int n = 2; fs::exists(file, ec); ++n)
+            file = fs::path(dir) / (sc.name + "-" + std::to_string(n) + ".scenario.json");
+        std::string error;
+        if (!writeTextFile(file.string(), sc.json, &error)) {
+            std::cerr << "kobuki-studio test: " << error << " (--propose)\n";
+            return false;
+        }
+        std::string via;
+        for (const auto &id : sc.path)
+            via += (via.empty() ? "" : " ") + id;
+        std::cout << "  wrote " << file.string() << ": " << sc.goal;
+        if (!via.empty())
+            std::cout << " via " << via;
+        if (sc.todos)
+            std::cout << " (" << sc.todos << " todo)";
+        std::cout << '\n';
+    }
+    for (const auto &u : proposed.unreachable)
+        std::cout << "  not proposed: " << u << '\n';
+    if (proposed.scenarios.empty() && proposed.unreachable.empty())
+        std::cout << "  nothing to propose: every state was entered and every transition taken\n";
+    return true;
+}
 
 } // namespace
 
@@ -305,20 +450,32 @@ int cmdTest(const Args &args)
         "Prints one line per expectation (each failure with its time, tick, the controller's state\n"
         "and the values of the condition's names there) and the coverage: states entered of those\n"
         "the controller's state enum declares, never-entered states, and the state changes taken,\n"
-        "per scenario and for the whole set.\n"
+        "per scenario and for the whole set. For a statechart also the chart's transitions taken and\n"
+        "the guards never true (a copy of its C reports each condition it evaluates, so a count is\n"
+        "exact and a guard's state being active is known; docs/scenarios.md#coverage).\n"
         "\n"
         "The same inputs give the same result: --seed N replaces every scenario's seed.\n"
+        "\n"
+        "--propose DIR (scenarios optional) then writes scenario skeletons into DIR for what the\n"
+        "scenarios left out: for a statechart, the shortest path of transitions (breadth first, as\n"
+        "XState's shortest paths) to each never-entered state (reach-STATE.scenario.json) and each\n"
+        "never-taken transition (take-T5.scenario.json), with the presses and injections read off the\n"
+        "guards (B0..B2, bumps, cliffs, wheel drops, after(N ms) timers); an expectation whose guard\n"
+        "reads anything else (netAngle, chart variables) is marked \"todo\". Hand-written C has no\n"
+        "transition list: each never-entered state of its enum gets a skeleton with a \"todo\"\n"
+        "expectation only. Existing files are never overwritten.\n"
         "\n"
         "Exit codes: 0 every expectation held, 1 some expectation failed (or could not be checked),\n"
         "2 bad input (a scenario error is printed as file:line:column: error: ... [field]; compile\n"
         "errors as file:line:column: error: ...).");
     p.positional("CONTROLLER SCENARIO.json...",
                  "the controller (a .c file - its folder's other .c files too - or a statechart .scxml), then one or "
-                 "more scenario files", 2, 1000);
+                 "more scenario files (none with --propose)", 1, 1000);
     p.value("--junit", "FILE", "write JUnit XML (one testcase per expectation, coverage as properties); - = stdout");
     p.value("--json", "FILE", "write the results and coverage as JSON; - = stdout");
     p.value("--seed", "N", "run every scenario with this seed instead of its own");
     p.flag("--quiet", "print only failures and the totals");
+    p.value("--propose", "DIR", "write scenario skeletons for the states and transitions not covered into DIR");
     if (!p.parse(args)) {
         std::cerr << "kobuki-studio test: " << p.error() << '\n';
         return kExitUsage;
@@ -328,7 +485,8 @@ int cmdTest(const Args &args)
         return kExitOk;
     }
     const auto &pos = p.positionals();
-    if (pos.size() < 2) {
+    const std::optional<std::string> proposeDir = p.get("--propose");
+    if (pos.size() < 2 && !proposeDir) {
         std::cerr << "kobuki-studio test: expected CONTROLLER and at least one SCENARIO.json (see 'kobuki-studio test --help')\n";
         return kExitUsage;
     }
@@ -375,27 +533,40 @@ int cmdTest(const Args &args)
                 discardBuild(v.build);
         }
     } cleanup{builds};
-    for (const auto &r : ran) {
-        if (builds.count(r.scenario.profile))
+    std::vector<KsProfile> profiles;
+    for (const auto &r : ran)
+        profiles.push_back(r.scenario.profile);
+    if (profiles.empty())
+        profiles.push_back(KS_PROFILE_ROBOT);   // --propose without scenarios: the names and the chart
+    for (KsProfile profile : profiles) {
+        if (builds.count(profile))
             continue;
-        Built &b = builds[r.scenario.profile];
+        Built &b = builds[profile];
         std::string error;
-        if (!b.source->prepare(controller, r.scenario.profile, &error)) {
+        if (!b.source->prepare(controller, profile, &error)) {
             std::cerr << error << '\n';
             return kExitUsage;
         }
-        b.build = buildController(b.source->cPath());
+        b.names.stateNames = debug::stateNamesOfFile(b.source->cPath());
+        if (b.source->generated())
+            b.chart = chartModelOfGeneratedC(b.source->cPath(), b.names.stateNames);
+        if (b.chart)
+            buildWithConditionProbe(b);
+        if (!b.probe)
+            b.build = buildController(b.source->cPath());
         for (const auto &d : b.build.diagnostics)
             std::cerr << d.format() << '\n';
         if (!b.build.ok) {
             std::cerr << "kobuki-studio test: " << controller << " did not compile\n";
             return kExitUsage;
         }
-        b.names.stateNames = debug::stateNamesOfFile(b.source->cPath());
         std::string why;
-        b.names.variables = debug::declaredVariables(b.build.sourcePath, b.build.modulePath, &why);
-        if (b.names.variables.size() > kMaxRowVariables)
-            b.names.variables.resize(kMaxRowVariables);
+        for (auto &v : debug::declaredVariables(b.build.sourcePath, b.build.modulePath, &why))
+            if (v.name.rfind("ks_probe", 0) != 0)
+                b.names.variables.push_back(v);
+        const size_t room = kMaxRowVariables - (b.probe ? b.probe->variables.size() : 0);
+        if (b.names.variables.size() > room)
+            b.names.variables.resize(room);
         b.ok = true;
     }
     std::vector<std::vector<std::optional<debug::Expr>>> conditions;
@@ -418,13 +589,11 @@ int cmdTest(const Args &args)
     const ChartModel *chart = nullptr;   // the statechart's states and transitions; null for hand-written C
     for (auto &[profile, b] : builds) {
         b.initialState = initialStateOf(b.source->cPath(), b.names.stateNames);
-        if (b.source->generated())
-            b.chart = chartModelOfGeneratedC(b.source->cPath(), b.names.stateNames);
         if (!chart && b.chart)
             chart = &*b.chart;
     }
     int passed = 0, failed = 0, skipped = 0, expectations = 0;
-    if (!quiet)
+    if (!quiet && !ran.empty())
         std::cout << "kobuki-studio test: " << controller << ", " << ran.size() << " scenario"
                   << (ran.size() == 1 ? "" : "s") << '\n';
     for (size_t i = 0; i < ran.size(); ++i) {
@@ -434,6 +603,7 @@ int cmdTest(const Args &args)
         opts.exprOptions = b.names;
         opts.seed = seed;
         opts.initialState = b.initialState;
+        opts.conditionProbe = b.probe ? &*b.probe : nullptr;
         r.result = runTestScenario(b.build, r.scenario, conditions[i], opts);
         const TestRunResult &res = r.result;
         if (!res.error.empty()) {
@@ -464,6 +634,8 @@ int cmdTest(const Args &args)
             std::cout << "  " << tag << "  " << r.path << ":" << s.line << " step '" << s.id << "': " << describeStep(s)
                       << '\n'
                       << "        " << o.message << '\n';
+            if (!s.todo.empty())
+                std::cout << "        TODO: " << s.todo << '\n';
             if (o.status == StepStatus::Failed && o.failTime_s >= 0)
                 std::cout << "        at t = " << num(o.failTime_s, 2) << " s (tick " << o.failTick << "), state "
                           << o.state << (o.values.empty() ? "" : ": " + valuesText(o)) << '\n';
@@ -471,14 +643,25 @@ int cmdTest(const Args &args)
         if (!quiet)
             printCoverage(std::cout, res.coverage, chart, "  ");
     }
-    std::cout << "\n" << passed << " of " << expectations << " expectations held";
-    if (failed)
-        std::cout << ", " << failed << " failed";
-    if (skipped)
-        std::cout << ", " << skipped << " not checked";
-    std::cout << " (" << ran.size() << " scenario" << (ran.size() == 1 ? "" : "s") << ")\n";
-    std::cout << "coverage of the set:\n";
-    printCoverage(std::cout, total, chart, "  ");
+    if (!ran.empty()) {
+        std::cout << "\n" << passed << " of " << expectations << " expectations held";
+        if (failed)
+            std::cout << ", " << failed << " failed";
+        if (skipped)
+            std::cout << ", " << skipped << " not checked";
+        std::cout << " (" << ran.size() << " scenario" << (ran.size() == 1 ? "" : "s") << ")\n";
+        std::cout << "coverage of the set:\n";
+        printCoverage(std::cout, total, chart, "  ");
+    }
+    if (proposeDir) {
+        const Built &b = builds.begin()->second;
+        if (total.stateNames.empty()) {
+            total.stateNames = b.names.stateNames;
+            total.initialState = b.initialState;
+        }
+        if (!writeProposals(*proposeDir, controller, total, chart, builds.begin()->first, b.initialState))
+            return kExitUsage;
+    }
 
     bool ok = writeFile(p.get("--json"), toJson(controller, ran, total, chart), "--json");
     ok = writeFile(p.get("--junit"), toJUnit(ran, total, chart), "--junit") && ok;

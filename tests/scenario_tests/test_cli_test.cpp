@@ -3,6 +3,7 @@
 // expected time, bad input exits 2 with file:line, and the reports (JSON, JUnit) carry the same facts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -123,7 +124,7 @@ TEST_F(TestCli, TemplateChartCoversEveryStateAndTransitionWithTheBundledScenario
     EXPECT_NE(readFile(junit).find("name=\"transitions_total\" value=\"7\""), std::string::npos);
 }
 
-TEST_F(TestCli, PauseResumeChartPassesItsScenariosAndNamesTheTransitionsStateChangesCannotTellApart)
+TEST_F(TestCli, PauseResumeChartPassesItsScenariosAndItsConditionProbeTellsTheTwoWaysBackToDriveApart)
 {
     const fs::path json = m_dir / "r.json";
     const Result r = run("test '" + kSrc + "/resources/charts/pause_resume.scxml' '" + kScenarios +
@@ -134,10 +135,43 @@ TEST_F(TestCli, PauseResumeChartPassesItsScenariosAndNamesTheTransitionsStateCha
     const Value &cov = *v.find("coverage");
     EXPECT_EQ(cov.find("states_percent")->number, 100);
     EXPECT_EQ(cov.find("transitions_total")->number, 8);
-    // T8 (turned far enough) and T9 (after 3 s) both go TURN_AWAY -> DRIVE: neither is claimed.
-    EXPECT_EQ(cov.find("transitions_taken")->number, 6);
-    ASSERT_EQ(cov.find("transitions_ambiguous")->items.size(), 1u);
-    EXPECT_NE(cov.find("transitions_ambiguous")->items[0].string.find("T8 or T9"), std::string::npos);
+    // T8 (turned far enough) and T9 (after 3 s) both go TURN_AWAY -> DRIVE; the state changes alone
+    // cannot tell them apart, the condition probe can: T8 fired each time, T9's timer never ran out.
+    EXPECT_EQ(cov.find("transitions_taken")->number, 7);
+    EXPECT_TRUE(cov.find("transitions_ambiguous")->items.empty());
+    ASSERT_EQ(cov.find("transitions_never_taken")->items.size(), 1u);
+    EXPECT_EQ(cov.find("transitions_never_taken")->items[0].string, "T9 TURN_AWAY -> DRIVE");
+    EXPECT_EQ(cov.find("guards_probed")->number, 8);
+    ASSERT_EQ(cov.find("guards_never_true")->items.size(), 1u);
+    const std::string never = cov.find("guards_never_true")->items[0].string;
+    EXPECT_EQ(never.rfind("T9 TURN_AWAY -> DRIVE (after 3000 ms): evaluated ", 0), 0u) << never;
+    EXPECT_NE(never.find("times, never true"), std::string::npos) << never;
+    for (const auto &c : cov.find("conditions")->items) {
+        if (c.find("id")->string == "T8") {
+            EXPECT_GT(c.find("held")->number, 0) << "T8 fired";
+        }
+    }
+    EXPECT_NE(r.out.find("guards never true: 1 of 8"), std::string::npos) << r.out;
+}
+
+TEST_F(TestCli, GuardsNeverTrueSaysWhetherTheSourceWasActive)
+{
+    const fs::path json = m_dir / "r.json", junit = m_dir / "r.xml";
+    const Result r = run("test '" + kSrc + "/resources/charts/template.scxml' '" + kScenarios +
+                         "template-square.scenario.json' --json '" + json.string() + "' --junit '" + junit.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    // The square never presses B0 while driving (T8) and never gets to the pause (T5).
+    EXPECT_NE(r.out.find("guards never true: 2 of 6"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("T8 RUNNING -> PAUSE_WAIT_BUTTON_RELEASE (sensors.buttons.B0): evaluated "), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("T5 PAUSE_WAIT_BUTTON_RELEASE -> UNPAUSE_WAIT_BUTTON_PRESS (!sensors.buttons.B0): never "
+                         "evaluated (its source state was never active)"),
+              std::string::npos) << r.out;
+    const std::string xml = readFile(junit);
+    EXPECT_NE(xml.find("<property name=\"guards_never_true\" value=\"2\"/>"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<property name=\"suite_guards_never_true\" value=\"T8 T5\"/>"), std::string::npos) << xml;
+    const Value v = parseJson(json);
+    EXPECT_EQ(v.find("coverage")->find("guards_never_true")->items.size(), 2u);
 }
 
 TEST_F(TestCli, BrokenCopyFailsTheExpectedExpectationAtItsTime)
@@ -206,6 +240,90 @@ TEST_F(TestCli, BadInputExitsTwoWithFileLineField)
     EXPECT_EQ(r.exit, 2) << r.out;
     r = run("test '" + kTemplate + "' '" + (m_dir / "missing.json").string() + "'");
     EXPECT_EQ(r.exit, 2) << r.out;
+}
+
+std::vector<fs::path> scenarioFiles(const fs::path &dir)
+{
+    std::vector<fs::path> out;
+    for (const auto &e : fs::directory_iterator(dir))
+        if (e.path().string().size() > 14 && e.path().string().rfind(".scenario.json") == e.path().string().size() - 14)
+            out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string quoted(const std::vector<fs::path> &files)
+{
+    std::string s;
+    for (const auto &f : files)
+        s += " '" + f.string() + "'";
+    return s;
+}
+
+TEST_F(TestCli, ProposedSkeletonsForTheTemplateChartLoadAndRaiseItsCoverage)
+{
+    const std::string chart = kSrc + "/resources/charts/template.scxml";
+    // No scenarios at all: nothing is covered, so every state but INITIAL and the transitions no path takes.
+    const fs::path dir = m_dir / "proposed";
+    Result r = run("test '" + chart + "' --propose '" + dir.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    const auto files = scenarioFiles(dir);
+    ASSERT_EQ(files.size(), 7u) << r.out;
+    EXPECT_NE(r.out.find("reach-PAUSE_WAIT_BUTTON_RELEASE.scenario.json: reach PAUSE_WAIT_BUTTON_RELEASE via T4 T6 T7 T8"),
+              std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(1 todo)"), std::string::npos) << "T9's guard reads netDistance:\n" << r.out;
+    // They load and run: every expectation holds and the chart is covered.
+    const fs::path json = m_dir / "r.json";
+    r = run("test '" + chart + "'" + quoted(files) + " --json '" + json.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    EXPECT_NE(r.out.find("TODO: T9 (DRIVE -> TURN) needs abs(netDistance"), std::string::npos) << r.out;
+    Value v = parseJson(json);
+    EXPECT_EQ(v.find("failed")->number, 0);
+    EXPECT_EQ(v.find("coverage")->find("states_percent")->number, 100);
+    EXPECT_EQ(v.find("coverage")->find("transitions_percent")->number, 100);
+
+    // After the bundled square: the skeletons fill exactly what it left out.
+    const fs::path base = m_dir / "base.json", dir2 = m_dir / "after-square";
+    const std::string square = " '" + kScenarios + "template-square.scenario.json'";
+    r = run("test '" + chart + "'" + square + " --json '" + base.string() + "' --propose '" + dir2.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    const Value b = parseJson(base);
+    const double statesBefore = b.find("coverage")->find("states_percent")->number;
+    const double transitionsBefore = b.find("coverage")->find("transitions_percent")->number;
+    ASSERT_LT(transitionsBefore, 100) << "the square alone never pauses";
+    const auto more = scenarioFiles(dir2);
+    ASSERT_FALSE(more.empty()) << r.out;
+    EXPECT_LT(more.size(), files.size()) << "fewer gaps after the square";
+    r = run("test '" + chart + "'" + square + quoted(more) + " --json '" + json.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    v = parseJson(json);
+    EXPECT_GE(v.find("coverage")->find("states_percent")->number, statesBefore);
+    EXPECT_EQ(v.find("coverage")->find("states_percent")->number, 100);
+    EXPECT_GT(v.find("coverage")->find("transitions_percent")->number, transitionsBefore);
+    EXPECT_EQ(v.find("coverage")->find("transitions_percent")->number, 100);
+
+    // Proposing again into the same folder keeps what is there (the student may have edited it).
+    std::ofstream(files[0], std::ios::app) << " ";
+    const std::string edited = readFile(files[0]);
+    r = run("test '" + chart + "' --propose '" + dir.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    EXPECT_EQ(readFile(files[0]), edited);
+    EXPECT_EQ(scenarioFiles(dir).size(), 14u) << "new ones beside the old, as NAME-2.scenario.json";
+}
+
+TEST_F(TestCli, ProposeForHandWrittenCSaysWhatItCanAndCannotKnow)
+{
+    const fs::path dir = m_dir / "proposed";
+    const Result r = run("test '" + kTemplate + "' --propose '" + dir.string() + "'");
+    ASSERT_EQ(r.exit, 0) << r.out;
+    EXPECT_NE(r.out.find("is hand-written C: without a chart its transitions are not known"), std::string::npos) << r.out;
+    const auto files = scenarioFiles(dir);
+    EXPECT_EQ(files.size(), 5u) << "the enum's six states but INITIAL:\n" << r.out;
+    for (const auto &f : files) {
+        const Value v = parseJson(f);
+        ASSERT_EQ(v.find("steps")->items.size(), 1u);
+        EXPECT_TRUE(v.find("steps")->items[0].find("todo"));
+    }
 }
 
 TEST_F(TestCli, HelpIsListed)
