@@ -12,10 +12,10 @@
 
 #include "cli_args.h"
 #include "cli_controller.h"
-#include "ks/sim/grade.h"
-#include "ks/sim/portability.h"
-#include "ks/sim/reports.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/grade.h"
+#include "ks/sim/grading/portability.h"
+#include "ks/sim/grading/reports.h"
+#include "ks/sim/grading/suite.h"
 
 namespace fs = std::filesystem;
 

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "ks/sim/monitors.h"
+#include "ks/sim/grading/monitors.h"
 #include "ks/sim/scenario_test.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/suite.h"
 #include "ks/sim/world.h"
 
 namespace ks::app {

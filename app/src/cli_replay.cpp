@@ -15,7 +15,7 @@
 
 #include "ks/sim/debug/break_run.h"
 #include "ks/sim/debug/state_probe.h"
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/robot_log.h"
 
 extern "C" {

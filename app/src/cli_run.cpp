@@ -15,10 +15,10 @@
 #include "ks/sim/debug/break_run.h"
 #include "ks/sim/debug/isolated_replay.h"
 #include "ks/sim/debug/state_probe.h"
-#include "ks/sim/grade.h"
-#include "ks/sim/isolated_run.h"
-#include "ks/sim/reports.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/grade.h"
+#include "ks/sim/isolation/isolated_run.h"
+#include "ks/sim/grading/reports.h"
+#include "ks/sim/grading/suite.h"
 #include "ks/sim/world.h"
 
 namespace fs = std::filesystem;
@@ -192,7 +192,7 @@ int cmdRun(const Args &args)
             }
         }
     }
-    // A grading run: exactly what `grade` runs for this scenario and seed (sim/include/ks/sim/grade.h).
+    // A grading run: exactly what `grade` runs for this scenario and seed (sim/grading/include/ks/sim/grading/grade.h).
     std::optional<SuiteDef> suite;
     std::optional<ScenarioRun> graded;
     if (suiteArg) {

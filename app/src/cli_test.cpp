@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "ks/sim/debug/state_probe.h"
-#include "ks/sim/isolated_run.h"
-#include "ks/sim/reports.h"
+#include "ks/sim/isolation/isolated_run.h"
+#include "ks/sim/grading/reports.h"
 #include "ks/sim/scenario_test.h"
 
 namespace fs = std::filesystem;

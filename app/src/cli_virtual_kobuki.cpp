@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "ks/sim/trace.h"
-#include "ks/sim/virtual_kobuki.h"
+#include "ks/sim/virtual_kobuki/virtual_kobuki.h"
 #include "ks/sim/world.h"
 
 namespace ks::app {

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "json.h"
+#include "ks/sim/json.h"
 #include "ks/sim/debug/state_probe.h"
 
 namespace fs = std::filesystem;

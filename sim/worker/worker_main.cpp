@@ -3,7 +3,7 @@
 // The caller (runIsolated / InteractiveRun) creates the region, fills its spec and starts this
 // program with the region at fd 3 (and a command socket at fd 4 in interactive mode). Everything
 // the caller needs after a crash lives in the region: rows so far, console lines, the inputs of
-// the controller call in progress, the fault signal. See sim/src/isolation/shm_layout.h.
+// the controller call in progress, the fault signal. See sim/isolation/src/shm_layout.h.
 #include <algorithm>
 #include <atomic>
 #include <cerrno>

@@ -15,7 +15,7 @@
 #include "gui/timeline_widget.h"
 #include "gui/world_document.h"
 
-#include "ks/sim/monitors.h"
+#include "ks/sim/grading/monitors.h"
 
 #include <gtest/gtest.h>
 

@@ -24,8 +24,8 @@
 #include <QTest>
 #include <QTreeWidget>
 
-#include "ks/sim/grade.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/grade.h"
+#include "ks/sim/grading/suite.h"
 
 using namespace ks::app;
 using ks::app::test::waitFor;

@@ -6,7 +6,7 @@
 #include <string>
 #include <thread>
 
-#include "ks/sim/virtual_kobuki.h"
+#include "ks/sim/virtual_kobuki/virtual_kobuki.h"
 
 namespace ks::test {
 

@@ -6,8 +6,8 @@
 #include "ks/codegen/codegen.h"
 #include "ks/codegen/import_c.h"
 #include "ks/editor/chart_file.h"
-#include "ks/sim/isolated_run.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/isolation/isolated_run.h"
+#include "ks/sim/grading/suite.h"
 #include "ks/sim/world.h"
 
 #include <QDir>

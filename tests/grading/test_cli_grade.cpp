@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include "fixture_copy.h"
-#include "json.h"
+#include "ks/sim/json.h"
 #include "cli_process.h"
 #include "xml_check.h"
 

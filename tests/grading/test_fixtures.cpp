@@ -9,9 +9,9 @@
 #include <set>
 
 #include "fixture_copy.h"
-#include "ks/sim/grade.h"
-#include "ks/sim/reports.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/grade.h"
+#include "ks/sim/grading/reports.h"
+#include "ks/sim/grading/suite.h"
 
 using namespace ks::sim;
 namespace fs = std::filesystem;

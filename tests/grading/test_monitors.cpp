@@ -7,7 +7,7 @@
 extern "C" {
 #include "ks/loop.h"
 }
-#include "ks/sim/monitors.h"
+#include "ks/sim/grading/monitors.h"
 #include "trace_builder.h"
 
 using namespace ks::sim;

@@ -8,11 +8,11 @@
 #include <set>
 #include <sstream>
 
-#include "json.h"
-#include "ks/sim/grade.h"
-#include "ks/sim/portability.h"
-#include "ks/sim/reports.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/json.h"
+#include "ks/sim/grading/grade.h"
+#include "ks/sim/grading/portability.h"
+#include "ks/sim/grading/reports.h"
+#include "ks/sim/grading/suite.h"
 #include "trace_builder.h"
 #include "xml_check.h"
 

@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "ks/sim/monitors.h"
+#include "ks/sim/grading/monitors.h"
 
 namespace ks::test {
 

@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "cli_process.h"
-#include "json.h"
+#include "ks/sim/json.h"
 
 namespace fs = std::filesystem;
 using ks::sim::json::Value;

@@ -20,7 +20,6 @@ ks_add_gtest(ks_sim_tests
     $<TARGET_OBJECTS:ks_test_template_square>
     $<TARGET_OBJECTS:ks_test_template_golden>
   LIBS ks::sim)
-target_include_directories(ks_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
 # Student code isolation (its own sub-folder, owned by the isolation part).
 add_subdirectory(isolation)

@@ -1,7 +1,7 @@
 // test_json.cpp - the strict JSON reader: values with positions, and errors with line and column.
 #include <gtest/gtest.h>
 
-#include "json.h"
+#include "ks/sim/json.h"
 
 using namespace ks::sim;
 

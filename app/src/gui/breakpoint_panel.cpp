@@ -3,7 +3,7 @@
 
 #include "gui/debug_controller.h"
 
-#include "ks/sim/monitors.h"
+#include "ks/sim/grading/monitors.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>

@@ -14,7 +14,7 @@
 
 #include "ks/editor/chart.h"
 #include "ks/sim/debug/breakpoints.h"
-#include "ks/sim/monitors.h"
+#include "ks/sim/grading/monitors.h"
 
 namespace ks::app {
 

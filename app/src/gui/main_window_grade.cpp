@@ -20,11 +20,11 @@
 #include <QTemporaryDir>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "ks/sim/grade.h"
-#include "ks/sim/monitors.h"
-#include "ks/sim/portability.h"
-#include "ks/sim/reports.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/grade.h"
+#include "ks/sim/grading/monitors.h"
+#include "ks/sim/grading/portability.h"
+#include "ks/sim/grading/reports.h"
+#include "ks/sim/grading/suite.h"
 
 namespace ks::app {
 namespace {

@@ -12,7 +12,7 @@
 #include <QTemporaryDir>
 
 #include "ks/sim/debug/recording.h"
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/world.h"
 
 class QTimer;

@@ -8,7 +8,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "ks/sim/virtual_kobuki.h"
+#include "ks/sim/virtual_kobuki/virtual_kobuki.h"
 
 class QProcess;
 class QTimer;

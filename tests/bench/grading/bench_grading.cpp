@@ -13,8 +13,8 @@
 #include <unistd.h>
 
 #include "../../grading/fixture_copy.h"
-#include "ks/sim/grade.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/grade.h"
+#include "ks/sim/grading/suite.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

@@ -14,7 +14,7 @@
 #include <sys/resource.h>
 
 #include "ks/sim/debug_draw.h"
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/simulation.h"
 #include "ks/sim/world.h"
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "ks/sim/monitors.h"
-#include "ks/sim/suite.h"
+#include "ks/sim/grading/monitors.h"
+#include "ks/sim/grading/suite.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/student_build/build.h"
 #include "ks/student_build/confine.h"
 #include "ks/student_build/flags.h"

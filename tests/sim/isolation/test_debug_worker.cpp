@@ -13,7 +13,7 @@
 #include "ks/sim/debug/session.h"
 #include "ks/sim/debug/state_probe.h"
 #include "ks/sim/debug/worker_source.h"
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/world.h"
 #include "worker_test_util.h"
 

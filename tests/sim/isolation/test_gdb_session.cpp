@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include "ks/sim/debug/gdb_mi.h"
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/world.h"
 
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <thread>
 
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/world.h"
 #include "temp_folder.h"
 

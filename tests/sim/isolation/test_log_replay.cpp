@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/robot_log.h"
 #include "ks/sim/world.h"
 #include "worker_test_util.h"

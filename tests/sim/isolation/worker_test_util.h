@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "temp_folder.h"
 
 namespace ks::sim::test {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/world.h"
 #include "ks/student_build/build.h"
 #include "ks/student_build/process.h"

@@ -9,7 +9,7 @@
 
 namespace ks::deploy {
 
-// The toolchains and the myRIO flags belong to the student build (sim/build), so build-robot works
+// The toolchains and the myRIO flags belong to the student build (sim/student_build), so build-robot works
 // without deploy; deploy keeps its names.
 using ks::student_build::Toolchain;
 using ks::student_build::ToolchainKind;

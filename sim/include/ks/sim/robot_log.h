@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/trace.h"
 
 extern "C" {

@@ -12,7 +12,7 @@
 
 #include "ks/sim/debug/expr.h"
 #include "ks/sim/diagnostic.h"
-#include "ks/sim/isolated_run.h"
+#include "ks/sim/isolation/isolated_run.h"
 #include "ks/sim/simulation.h"
 #include "ks/sim/world.h"
 
