@@ -8,7 +8,7 @@
 #   grading         ks::sim_grading     monitors, suites, grading, reports         <- core, isolation, debug
 #   virtual_kobuki  ks::virtual_kobuki  the simulated Kobuki on a pty              <- core
 #   worker          ks-sim-worker       the executable student code runs in        <- core, isolation, debug
-#   (this folder)   ks::sim             scenario tests and robot-log replay        <- all of the above
+#   (this folder)   ks::sim             scenario tests (+ proposals), robot logs       <- all of the above
 #
 # Consumers link ks::sim (everything but the virtual Kobuki) or the one module they need.
 find_package(box2d 2.4 REQUIRED)
@@ -26,6 +26,8 @@ endif()
 
 add_library(ks_sim STATIC
   src/robot_log.cpp
+  src/scenario_propose.cpp
+  src/scenario_propose.cpp
   src/scenario_test.cpp
 )
 add_library(ks::sim ALIAS ks_sim)
