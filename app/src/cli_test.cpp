@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -42,12 +43,6 @@ const char *statusName(StepStatus s)
     return "skipped";
 }
 
-std::string percent(size_t part, size_t whole)
-{
-    if (whole == 0)
-        return "-";
-    return num(100.0 * double(part) / double(whole), 0) + " %";
-}
 
 std::string valuesText(const StepOutcome &o)
 {
@@ -57,117 +52,6 @@ std::string valuesText(const StepOutcome &o)
     return out;
 }
 
-std::string stateLabel(int32_t id, const std::vector<std::string> &names)
-{
-    return debug::stateName(id, names);
-}
-
-/** Chart superstates with a leaf entered, and those without (`chart` null: hand-written C, none). */
-void superstatesEntered(const Coverage &c, const ChartModel *chart, std::vector<std::string> *entered,
-                        std::vector<std::string> *never)
-{
-    if (!chart)
-        return;
-    for (const auto &sup : chart->superstates) {
-        const bool in = std::any_of(sup.leaves.begin(), sup.leaves.end(), [&](int32_t id) { return c.entered.count(id) > 0; });
-        (in ? entered : never)->push_back(sup.name);
-    }
-}
-
-/** Human-readable coverage lines (indented). */
-void printCoverage(std::ostream &out, const Coverage &c, const ChartModel *chart, const std::string &indent)
-{
-    const size_t declared = c.statesDeclared();
-    if (declared == 0) {
-        out << indent << "coverage: the controller's states are not known (no state enum found)\n";
-        return;
-    }
-    std::vector<std::string> supIn, supNever;
-    superstatesEntered(c, chart, &supIn, &supNever);
-    const size_t enteredAll = c.statesEntered() + supIn.size(), declaredAll = declared + supIn.size() + supNever.size();
-    out << indent << "states entered: " << enteredAll << " of " << declaredAll << " ("
-        << percent(enteredAll, declaredAll) << ")";
-    auto never = c.neverEntered();
-    never.insert(never.end(), supNever.begin(), supNever.end());
-    if (!never.empty()) {
-        out << "; never entered:";
-        for (const auto &n : never)
-            out << ' ' << n;
-    }
-    out << '\n' << indent << "state changes taken: " << c.changes.size();
-    if (!c.changes.empty()) {
-        out << " (";
-        bool first = true;
-        for (const auto &[k, v] : c.changes) {
-            out << (first ? "" : ", ") << stateLabel(k.first, c.stateNames) << " -> " << stateLabel(k.second, c.stateNames)
-                << " x" << v;
-            first = false;
-        }
-        out << ")";
-    }
-    out << '\n';
-    if (chart) {
-        const TransitionCoverage t = transitionCoverage(c, *chart);
-        out << indent << "chart transitions taken: " << t.takenCount() << " of " << chart->transitions.size() << " ("
-            << percent(t.takenCount(), chart->transitions.size()) << ")";
-        std::string notTaken;
-        for (size_t i = 0; i < t.taken.size(); ++i)
-            if (!t.taken[i])
-                notTaken += (notTaken.empty() ? "" : ", ") + chart->transitions[i].id + " " + chart->transitions[i].label;
-        if (!notTaken.empty())
-            out << "; never taken: " << notTaken;
-        out << '\n';
-        for (const auto &a : t.ambiguous)
-            out << indent << "  (a state change two transitions explain, counted for neither: " << a << ")\n";
-    }
-}
-
-std::string coverageJson(const Coverage &c, const ChartModel *chart)
-{
-    std::ostringstream j;
-    j << "{\"states_declared\": " << c.statesDeclared() << ", \"states_entered\": " << c.statesEntered()
-      << ", \"states_percent\": " << (c.statesDeclared() ? num(100.0 * double(c.statesEntered()) / double(c.statesDeclared()), 1) : "null")
-      << ", \"never_entered\": [";
-    const auto never = c.neverEntered();
-    for (size_t i = 0; i < never.size(); ++i)
-        j << (i ? ", " : "") << jsonString(never[i]);
-    j << "], \"entered\": {";
-    bool first = true;
-    for (const auto &[k, v] : c.entered) {
-        j << (first ? "" : ", ") << jsonString(stateLabel(k, c.stateNames)) << ": " << v;
-        first = false;
-    }
-    j << "}, \"changes\": [";
-    first = true;
-    for (const auto &[k, v] : c.changes) {
-        j << (first ? "" : ", ") << "{\"from\": " << jsonString(stateLabel(k.first, c.stateNames))
-          << ", \"to\": " << jsonString(stateLabel(k.second, c.stateNames)) << ", \"count\": " << v << "}";
-        first = false;
-    }
-    j << "]";
-    std::vector<std::string> supIn, supNever;
-    superstatesEntered(c, chart, &supIn, &supNever);
-    if (chart) {
-        auto list = [](const std::vector<std::string> &v) {
-            std::string o = "[";
-            for (size_t i = 0; i < v.size(); ++i)
-                o += (i ? ", " : "") + jsonString(v[i]);
-            return o + "]";
-        };
-        const TransitionCoverage t = transitionCoverage(c, *chart);
-        std::vector<std::string> notTaken, taken;
-        for (size_t i = 0; i < t.taken.size(); ++i)
-            (t.taken[i] ? taken : notTaken).push_back(chart->transitions[i].id + " " + chart->transitions[i].label);
-        j << ", \"superstates_entered\": " << list(supIn) << ", \"superstates_never_entered\": " << list(supNever)
-          << ", \"transitions_total\": " << chart->transitions.size() << ", \"transitions_taken\": " << t.takenCount()
-          << ", \"transitions_percent\": "
-          << (chart->transitions.empty() ? "null" : num(100.0 * double(t.takenCount()) / double(chart->transitions.size()), 1))
-          << ", \"transitions_taken_list\": " << list(taken) << ", \"transitions_never_taken\": " << list(notTaken)
-          << ", \"transitions_ambiguous\": " << list(t.ambiguous);
-    }
-    j << "}";
-    return j.str();
-}
 
 std::string toJson(const std::string &controller, const std::vector<Ran> &ran, const Coverage &total,
                    const ChartModel *chart)
@@ -238,6 +122,14 @@ std::string toJUnit(const std::vector<Ran> &ran, const Coverage &total, const Ch
               << "      <property name=\"transitions_total\" value=\"" << chart->transitions.size() << "\"/>\n"
               << "      <property name=\"suite_transitions_taken\" value=\"" << transitionCoverage(total, *chart).takenCount()
               << "\"/>\n";
+        if (chart && !res.coverage.conditionProbed.empty()) {
+            std::string ids;
+            for (const auto &g : guardsNeverTrue(total, *chart))
+                ids += (ids.empty() ? "" : " ") + g.substr(0, g.find(' '));
+            x << "      <property name=\"guards_never_true\" value=\"" << guardsNeverTrue(res.coverage, *chart).size()
+              << "\"/>\n"
+              << "      <property name=\"suite_guards_never_true\" value=\"" << xmlEscape(ids) << "\"/>\n";
+        }
         x
           << "    </properties>\n";
         for (size_t k = 0; k < r.scenario.steps.size() && k < res.steps.size(); ++k) {
@@ -287,8 +179,37 @@ struct Built {
     debug::ExprOptions names;
     int32_t initialState = -1;
     std::optional<ChartModel> chart;   ///< a statechart's states and transitions (from the generated C)
+    std::optional<ConditionProbe> probe;   ///< the chart's condition probe, when `build` was made from it
     bool ok = false;
 };
+
+/**
+ * A chart is built with its condition probe (instrumentConditions), written beside the generated
+ * C in a folder of its own; when that cannot be made, b.probe stays empty and the plain C is built.
+ */
+void buildWithConditionProbe(Built &b)
+{
+    std::ifstream in(b.source->cPath(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string error;
+    std::optional<ConditionProbe> probe = instrumentConditions(text.str(), *b.chart, &error);
+    if (!probe || probe->variables.empty() || probe->variables.size() > kMaxRowVariables / 2)
+        return;
+    const fs::path dir = fs::path(b.source->cPath()).parent_path() / "condition-probe";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::string path = (dir / fs::path(b.source->cPath()).filename()).string();
+    if (ec || !writeTextFile(path, probe->source, &error))
+        return;
+    ControllerBuild build = buildController(path);
+    if (!build.ok) {
+        discardBuild(build);
+        return;
+    }
+    b.build = std::move(build);
+    b.probe = std::move(probe);
+}
 
 /**
  * `test --propose DIR`: the skeletons for what `covered` left out, written into DIR (created);
@@ -360,7 +281,9 @@ int cmdTest(const Args &args)
         "Prints one line per expectation (each failure with its time, tick, the controller's state\n"
         "and the values of the condition's names there) and the coverage: states entered of those\n"
         "the controller's state enum declares, never-entered states, and the state changes taken,\n"
-        "per scenario and for the whole set.\n"
+        "per scenario and for the whole set. For a statechart also the chart's transitions taken and\n"
+        "the guards never true (a copy of its C reports each condition it evaluates, so a count is\n"
+        "exact and a guard's state being active is known; docs/scenarios.md#coverage).\n"
         "\n"
         "The same inputs give the same result: --seed N replaces every scenario's seed.\n"
         "\n"
@@ -455,18 +378,26 @@ int cmdTest(const Args &args)
             std::cerr << error << '\n';
             return kExitUsage;
         }
-        b.build = buildController(b.source->cPath());
+        b.names.stateNames = debug::stateNamesOfFile(b.source->cPath());
+        if (b.source->generated())
+            b.chart = chartModelOfGeneratedC(b.source->cPath(), b.names.stateNames);
+        if (b.chart)
+            buildWithConditionProbe(b);
+        if (!b.probe)
+            b.build = buildController(b.source->cPath());
         for (const auto &d : b.build.diagnostics)
             std::cerr << d.format() << '\n';
         if (!b.build.ok) {
             std::cerr << "kobuki-studio test: " << controller << " did not compile\n";
             return kExitUsage;
         }
-        b.names.stateNames = debug::stateNamesOfFile(b.source->cPath());
         std::string why;
-        b.names.variables = debug::declaredVariables(b.build.sourcePath, b.build.modulePath, &why);
-        if (b.names.variables.size() > kMaxRowVariables)
-            b.names.variables.resize(kMaxRowVariables);
+        for (auto &v : debug::declaredVariables(b.build.sourcePath, b.build.modulePath, &why))
+            if (v.name.rfind("ks_probe", 0) != 0)
+                b.names.variables.push_back(v);
+        const size_t room = kMaxRowVariables - (b.probe ? b.probe->variables.size() : 0);
+        if (b.names.variables.size() > room)
+            b.names.variables.resize(room);
         b.ok = true;
     }
     std::vector<std::vector<std::optional<debug::Expr>>> conditions;
@@ -489,8 +420,6 @@ int cmdTest(const Args &args)
     const ChartModel *chart = nullptr;   // the statechart's states and transitions; null for hand-written C
     for (auto &[profile, b] : builds) {
         b.initialState = initialStateOf(b.source->cPath(), b.names.stateNames);
-        if (b.source->generated())
-            b.chart = chartModelOfGeneratedC(b.source->cPath(), b.names.stateNames);
         if (!chart && b.chart)
             chart = &*b.chart;
     }
@@ -505,6 +434,7 @@ int cmdTest(const Args &args)
         opts.exprOptions = b.names;
         opts.seed = seed;
         opts.initialState = b.initialState;
+        opts.conditionProbe = b.probe ? &*b.probe : nullptr;
         r.result = runTestScenario(b.build, r.scenario, conditions[i], opts);
         const TestRunResult &res = r.result;
         if (!res.error.empty()) {
@@ -542,7 +472,7 @@ int cmdTest(const Args &args)
                           << o.state << (o.values.empty() ? "" : ": " + valuesText(o)) << '\n';
         }
         if (!quiet)
-            printCoverage(std::cout, res.coverage, chart, "  ");
+            std::cout << coverageText(res.coverage, chart, "  ");
     }
     if (!ran.empty()) {
         std::cout << "\n" << passed << " of " << expectations << " expectations held";
@@ -552,7 +482,7 @@ int cmdTest(const Args &args)
             std::cout << ", " << skipped << " not checked";
         std::cout << " (" << ran.size() << " scenario" << (ran.size() == 1 ? "" : "s") << ")\n";
         std::cout << "coverage of the set:\n";
-        printCoverage(std::cout, total, chart, "  ");
+        std::cout << coverageText(total, chart, "  ");
     }
     if (proposeDir) {
         const Built &b = builds.begin()->second;

@@ -13,5 +13,5 @@ add_library(ks_sim_grading STATIC
 )
 add_library(ks::sim_grading ALIAS ks_sim_grading)
 target_include_directories(ks_sim_grading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(ks_sim_grading PUBLIC ks::sim_core ks::sim_isolation PRIVATE ks::sim_debug)
+target_link_libraries(ks_sim_grading PUBLIC ks::sim_core ks::sim_isolation ks::sim_scenarios PRIVATE ks::sim_debug)
 ks_set_warnings(ks_sim_grading)
