@@ -24,6 +24,7 @@
 #include <QThread>
 
 #include <cmath>
+#include <optional>
 #include <cstdio>
 
 #include "hil_helpers.h"
@@ -466,4 +467,56 @@ TEST(DeployPanel, TheMouseWheelOverTheFormLeavesItsSpinBoxesAlone)
     window->setFocus();
     wheelUp(timeout);
     EXPECT_EQ(timeout->value(), before) << "the wheel changed the Timeout of a form the student was only scrolling";
+}
+
+TEST(DeployPanel, WithTheStatechartTabInFrontDeployRunsTheChartsGeneratedC)
+{
+    // The workspace's controller is the template (drives forward after Play); the chart beside it
+    // drives backwards in DRIVE. What the virtual Kobuki is told proves which one was deployed.
+    PanelFixture f;
+    const auto arm = ks::deploy::defaultToolchain();
+    ASSERT_TRUE(arm.valid()) << "the ARM cross compiler (gcc-arm-linux-gnueabi) must be installed";
+    QString xml = readText(QStringLiteral(KS_TEST_SOURCE_DIR "/resources/charts/template.scxml"));
+    const QString forward = QStringLiteral("<ks:during>leftWheelSpeed = 100;\nrightWheelSpeed = 100;</ks:during>");
+    ASSERT_TRUE(xml.contains(forward)) << "the template chart's DRIVE moved";
+    xml.replace(forward, QStringLiteral("<ks:during>leftWheelSpeed = -100;\nrightWheelSpeed = -100;</ks:during>"));
+    const QString chart = f.dir.filePath("ws/backwards.scxml");
+    ks::app::test::writeText(chart, xml);
+    const QString handWritten = readText(f.dir.filePath("ws/kobukiNavigationStatechart.c"));
+    ASSERT_FALSE(handWritten.isEmpty());
+    ASSERT_TRUE(f.window->openDocument(chart));
+    ASSERT_EQ(f.window->chartPath(), chart);
+
+    const std::string link = f.sshd.dir() + "/kobuki";
+    ks::test::VirtualKobukiThread vk(vkConfig(link));
+    ASSERT_EQ(vk.start(), "") << "the virtual Kobuki must open its pty";
+    f.panel->setField("compiler", QString::fromStdString(arm.compiler));
+    f.panel->setField("runPrefix", "qemu-arm -cpu cortex-a9");
+    f.panel->setField("serial", QString::fromStdString(link));
+    auto *deploy = f.panel->findChild<QPushButton *>("deployButton");
+    ASSERT_NE(deploy, nullptr);
+    QTest::mouseClick(deploy, Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return f.panel->remoteRunning(); }, 180000))
+        << "Deploy of the chart must build, upload and start it on the loopback target" << f.context();
+    const QString generated = f.dir.filePath("ws/generated/kobukiNavigationStatechart.c");
+    ASSERT_TRUE(QFileInfo::exists(generated)) << "the chart's C was not generated beside it";
+    EXPECT_TRUE(readText(generated).contains("leftWheelSpeed = -100;"));
+    EXPECT_EQ(readText(f.dir.filePath("ws/kobukiNavigationStatechart.c")), handWritten)
+        << "the workspace's hand-written controller must be untouched";
+    ASSERT_TRUE(waitFor([&] { return vk.vk.connected(); }, 30000))
+        << "the deployed ARM program must talk to the virtual Kobuki" << f.context();
+    QTest::qWait(300);
+    vk.vk.press(0);
+    // The first motion after Play: straight backwards (radius 0) is the chart; the template drives
+    // forward for 2.5 s first. (latestCommand is safe while the virtual Kobuki's thread runs.)
+    ks::sim::ReceivedCommand first;
+    ASSERT_TRUE(waitFor([&] {
+        first = vk.vk.latestCommand();
+        return first.speed_mm_s != 0;
+    }, 20000)) << "after Play the deployed chart must drive" << f.context();
+    EXPECT_LT(first.speed_mm_s, 0) << "the deployed program drove forward: the template, not the chart";
+    EXPECT_EQ(first.radius_mm, 0) << "straight backwards expected";
+    f.panel->stopProgram();
+    ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000)) << f.context();
+    ASSERT_TRUE(vk.finish()) << vk.error();
 }
