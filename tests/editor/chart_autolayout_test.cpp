@@ -112,8 +112,12 @@ TEST_F(ChartLayoutTest, TheAutoLayoutOfTheBundledChartsHasNoLabelOverAStateATitl
         QStringList before = overlaps(*editor->scene());
         ASSERT_TRUE(editor->autoLayout()) << "dot failed: " << editor->diagnostics().value(0).format().toStdString();
         const QStringList after = overlaps(*editor->scene());
-        if (const QByteArray dir = qgetenv("KS_CHART_LAYOUT_PNG_DIR"); !dir.isEmpty())   // to look at it
+        if (const QByteArray dir = qgetenv("KS_CHART_LAYOUT_OUT_DIR"); !dir.isEmpty()) {   // to look at it
             editor->exportImage(QString::fromLocal8Bit(dir) + QStringLiteral("/auto_%1.png").arg(QLatin1String(file)));
+            QFile out(QString::fromLocal8Bit(dir) + QLatin1Char('/') + QLatin1String(file));
+            if (out.open(QIODevice::WriteOnly))
+                out.write(serializeChart(editor->document()->chart(), editor->document()->layout()));
+        }
         EXPECT_TRUE(after.isEmpty()) << after.join('\n').toStdString();
         int labelled = 0;
         for (const auto &t : editor->document()->chart().transitions)

@@ -401,8 +401,8 @@ AutoLayoutResult autoLayout(const Chart &chart, const QSizeF &view)
                     placed = true;
                 }
             reserved.remove(t.id);
-            taken << labelBox(text, chosen);
-            const QPointF offset = chosen - g0.labelPos;
+            taken << labelBox(text, chosen).adjusted(-1, -1, 1, 1);   // the offset is rounded below
+            const QPointF offset(std::round(chosen.x() - g0.labelPos.x()), std::round(chosen.y() - g0.labelPos.y()));
             if (std::hypot(offset.x(), offset.y()) > 0.5)
                 l.labels.insert(t.id, offset);
             else

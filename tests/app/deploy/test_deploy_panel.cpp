@@ -516,6 +516,10 @@ TEST(DeployPanel, WithTheStatechartTabInFrontDeployRunsTheChartsGeneratedC)
     }, 20000)) << "after Play the deployed chart must drive" << f.context();
     EXPECT_LT(first.speed_mm_s, 0) << "the deployed program drove forward: the template, not the chart";
     EXPECT_EQ(first.radius_mm, 0) << "straight backwards expected";
+    if (qEnvironmentVariableIsSet("KS_DEPLOY_SCREENSHOTS")) {   // docs/statecharts.md, at the laptop size
+        f.window->resize(1280, 720);
+        maybeScreenshot(*f.window, "chart_deploy.png");
+    }
     f.panel->stopProgram();
     ASSERT_TRUE(waitFor([&] { return !f.panel->busy() && !f.panel->remoteRunning(); }, 20000)) << f.context();
     ASSERT_TRUE(vk.finish()) << vk.error();
