@@ -145,5 +145,41 @@ TEST(VariablesPanel, StructsExpandIntoTheirFieldsAndKeepTheirStateAcrossTicks)
     EXPECT_EQ(panel.topLevelItemCount(), 1);
 }
 
+// #17: a long guard pushed the Verdict column off the right edge of the Why not? dock.
+TEST(WhyNotPanel, ALongGuardDoesNotPushTheVerdictOffScreen)
+{
+    test::ensureApp();
+    WhyNotPanel panel;
+    panel.resize(740, 180);   // the bottom-left dock at 1280x720
+    panel.show();
+    WhyNotView view;
+    view.state = "DRIVE";
+    const QString guard = "abs(netDistance - distanceAtManeuverStart) >= SIDE_LENGTH_MM && !sensors.bumps_wheelDrops.bumpLeft"
+                          " && !sensors.bumps_wheelDrops.bumpRight && !sensors.cliffCenter";
+    view.lines.push_back({"t3", "RUNNING -> PAUSE_WAIT_BUTTON_RELEASE", 1, "sensors.buttons.B0", "false", false,
+                          "sensors.buttons.B0 = 0"});
+    view.lines.push_back({"t5", "DRIVE -> TURN", 1, guard, "false: abs(...) >= SIDE_LENGTH_MM", false,
+                          "netDistance = 812, distanceAtManeuverStart = 700, SIDE_LENGTH_MM = 250"});
+    panel.setView(view);
+    QApplication::processEvents();
+    QTreeWidget *table = panel.table();
+    int verdict = -1;
+    for (int c = 0; c < table->columnCount(); ++c)
+        if (table->headerItem()->text(c) == "Verdict")
+            verdict = c;
+    ASSERT_GE(verdict, 0);
+    const int right = table->header()->sectionViewportPosition(verdict) + table->header()->sectionSize(verdict);
+    EXPECT_LE(right, table->viewport()->width()) << "the verdict column ends off-screen";
+    const QFontMetrics fm(table->font());
+    for (int i = 0; i < table->topLevelItemCount(); ++i) {
+        QTreeWidgetItem *item = table->topLevelItem(i);
+        EXPECT_GE(table->header()->sectionSize(verdict), fm.horizontalAdvance(item->text(verdict)))
+            << "verdict cut: " << item->text(verdict).toStdString();
+        for (int c = 0; c < table->columnCount(); ++c) {
+            EXPECT_EQ(item->toolTip(c), item->text(c)) << "column " << c;
+        }
+    }
+}
+
 } // namespace
 } // namespace ks::app

@@ -240,9 +240,10 @@ WhyNotPanel::WhyNotPanel(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_header);
     m_table = new QTreeWidget(this);
     m_table->setColumnCount(5);
-    m_table->setHeaderLabels({tr("Transition"), tr("Priority"), tr("Guard"), tr("Verdict"), tr("Values")});
+    // The verdict comes right after the transition: a long guard can never push it off-screen.
+    m_table->setHeaderLabels({tr("Transition"), tr("Verdict"), tr("Priority"), tr("Guard"), tr("Values")});
     m_table->setRootIsDecorated(false);
-    m_table->setWordWrap(true);
+    m_table->setTextElideMode(Qt::ElideMiddle);
     layout->addWidget(m_table, 1);
     connect(m_table, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem *item) {
         const QString id = item->data(0, Qt::UserRole).toString();
@@ -261,15 +262,32 @@ void WhyNotPanel::setView(const WhyNotView &view)
                                                                                     view.note.toHtmlEscaped()));
     m_table->clear();
     for (const auto &line : view.lines) {
-        auto *item = new QTreeWidgetItem(m_table, {line.transition, QString::number(line.priority), line.guard,
-                                                   line.verdict, line.values});
+        auto *item = new QTreeWidgetItem(m_table, {line.transition, line.verdict, QString::number(line.priority),
+                                                   line.guard, line.values});
         item->setData(0, Qt::UserRole, line.transitionId);
-        item->setForeground(3, line.fires ? kFires : kFalse);
-        item->setToolTip(4, line.values);
-        item->setToolTip(2, line.guard);
+        item->setForeground(1, line.fires ? kFires : kFalse);
+        for (int c = 0; c < 5; ++c)
+            item->setToolTip(c, item->text(c));   // a cut guard or value is whole in its tooltip
     }
+    fitColumns();
+}
+
+void WhyNotPanel::fitColumns()
+{
+    // Transition, verdict and priority get their content (the transition at most a third); the guard
+    // what is left (elided in the middle), the values the rest.
+    const int avail = m_table->viewport()->width();
     for (int c = 0; c < 4; ++c)
         m_table->resizeColumnToContents(c);
+    m_table->setColumnWidth(0, std::min(m_table->columnWidth(0), avail / 3));
+    const int used = m_table->columnWidth(0) + m_table->columnWidth(1) + m_table->columnWidth(2);
+    m_table->setColumnWidth(3, std::max(60, std::min(m_table->columnWidth(3), avail - used - 40)));
+}
+
+void WhyNotPanel::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    fitColumns();
 }
 
 } // namespace ks::app

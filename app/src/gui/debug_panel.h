@@ -79,7 +79,11 @@ signals:
     /** A transition row was activated (to select it on the chart). */
     void transitionActivated(const QString &transitionId);
 
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
+    void fitColumns();
     QLabel *m_header = nullptr;
     QTreeWidget *m_table = nullptr;
     WhyNotView m_view;
