@@ -6,7 +6,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "json.h"
+#include "ks/sim/json.h"
 #include "ks/sim/scenario_test.h"
 
 namespace ks::sim {

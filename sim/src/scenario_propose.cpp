@@ -12,7 +12,7 @@
 #include <set>
 #include <string_view>
 
-#include "json.h"
+#include "ks/sim/json.h"
 
 namespace ks::sim {
 namespace {
