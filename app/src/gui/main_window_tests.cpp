@@ -18,7 +18,7 @@
 #include "ks/codegen/chart_to_c.h"
 #include "ks/editor/chart_document.h"
 #include "ks/sim/debug/state_probe.h"
-#include "ks/sim/portability.h"
+#include "ks/sim/grading/portability.h"
 #include "ks/sim/scenario_test.h"
 
 #include <QCoreApplication>
