@@ -63,6 +63,7 @@ endif()
 add_library(ks_app_cli STATIC
   src/cli.cpp
   src/cli_args.cpp
+  src/cli_build_robot.cpp
   src/cli_run.cpp
   src/cli_format.cpp
   src/cli_replay.cpp
@@ -78,7 +79,7 @@ add_library(ks::app_cli ALIAS ks_app_cli)
 target_include_directories(ks_app_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(ks_app_cli PUBLIC cxx_std_20)
 target_link_libraries(ks_app_cli PUBLIC ks::sim ks::codegen ks::virtual_kobuki)
-# build-robot and deploy need libssh through ks::deploy (KS_BUILD_DEPLOY); the grader build has stubs.
+# deploy needs libssh through ks::deploy (KS_BUILD_DEPLOY); the grader build has a stub (build-robot is in both).
 if(KS_BUILD_DEPLOY)
   target_sources(ks_app_cli PRIVATE src/cli_deploy.cpp)
   target_link_libraries(ks_app_cli PUBLIC ks::deploy)

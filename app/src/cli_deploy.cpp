@@ -1,6 +1,7 @@
-// cli_deploy.cpp - 'build-robot' (cross build) and 'deploy' (SSH upload/run/stop/log); built with KS_BUILD_DEPLOY.
+// cli_deploy.cpp - 'deploy' (build, SSH upload/run/stop/log); built with KS_BUILD_DEPLOY. build-robot: cli_build_robot.cpp.
 #include "cli.h"
 #include "cli_args.h"
+#include "cli_build_robot.h"
 #include "cli_controller.h"
 
 #include <QFileInfo>
@@ -24,62 +25,6 @@ using namespace ks::deploy;
 volatile std::sig_atomic_t g_interrupted = 0;
 void onInterrupt(int) { g_interrupted = 1; }
 
-void addToolchainOptions(ArgParser &p)
-{
-    p.value("--cc", "PATH", "cross compiler (default: detected arm-linux-gnueabi-gcc or NI's "
-                            "arm-nilrt-linux-gnueabi-gcc; env KS_ARM_CC)");
-    p.value("--sysroot", "DIR", "sysroot of the compiler (NI's cortexa9-vfpv3 sysroot; env KS_ARM_SYSROOT)");
-    p.value("--cflags", "FLAGS", "extra compiler flags, space separated (env KS_ARM_FLAGS)");
-    p.value("--myrio-lib", "DIR", "NI's myRIO C support folder (MyRio.h, ...) to compile in instead of "
-                                  "the stubs (accelerometer, LEDs)");
-    p.value("--nav-dir", "DIR", "the robot runtime's sources (default: installed, or env KS_NAV_DIR)");
-    p.flag("--no-siblings", "compile only CONTROLLER, not the other .c files of its folder");
-}
-
-/** Builds per the options (a chart: its generated C); prints diagnostics; false on failure. */
-bool buildFromArgs(const ArgParser &p, const std::string &controller, const std::string &output,
-                   RobotBuildResult &result)
-{
-    ControllerSource source; // the robot runs the myRIO loop: the robot profile's 80 ms period
-    std::string error;
-    if (!source.prepare(controller, KS_PROFILE_ROBOT, &error)) {
-        std::cerr << error << '\n';
-        return false;
-    }
-    RobotBuildRequest req;
-    req.controller = source.cPath();
-    req.output = output;
-    if (auto cc = p.get("--cc")) {
-        req.toolchain.compiler = *cc;
-        req.toolchain.kind = cc->find("nilrt") != std::string::npos ? ToolchainKind::NiLinuxRt
-                                                                     : ToolchainKind::Custom;
-        req.toolchain.label = *cc;
-    } else {
-        req.toolchain = defaultToolchain();
-    }
-    if (auto s = p.get("--sysroot"))
-        req.toolchain.sysroot = *s;
-    if (auto f = p.get("--cflags")) {
-        req.toolchain.extraFlags.clear();
-        for (const QString &x : QString::fromStdString(*f).split(' ', Qt::SkipEmptyParts))
-            req.toolchain.extraFlags.push_back(x.toStdString());
-    }
-    req.myRioLibraryDir = p.get("--myrio-lib").value_or("");
-    req.navDir = p.get("--nav-dir").value_or("");
-    req.includeSiblings = !p.has("--no-siblings");
-    req.objectCacheDir = defaultObjectCacheDir();   // the runtime is compiled once, as in the IDE
-    result = buildRobot(req);
-    for (const auto &m : result.messages)
-        std::cerr << m.format() << '\n';
-    if (!result.status) {
-        std::cerr << "kobuki-studio: " << result.status.describe() << '\n';
-        if (result.messages.empty() && !result.compilerOutput.empty())
-            std::cerr << result.compilerOutput;
-        return false;
-    }
-    return true;
-}
-
 int usageError(const std::string &cmd, const std::string &msg)
 {
     std::cerr << "kobuki-studio " << cmd << ": " << msg << '\n';
@@ -87,62 +32,6 @@ int usageError(const std::string &cmd, const std::string &msg)
 }
 
 } // namespace
-
-int cmdBuildRobot(const Args &args)
-{
-    ArgParser p("build-robot");
-    p.description("Cross-compiles a controller with the nav robot runtime into one static ARMv7\n"
-                  "(Cortex-A9, VFPv3, soft-float) binary for the NI myRIO: the program that reads the\n"
-                  "Kobuki's serial feedback and calls KobukiNavigationStatechart() every 80 ms.\n"
-                  "Compiler messages are printed as FILE:LINE:COLUMN: error: ...\n"
-                  "The compile is confined (docs/sandbox.md); the program itself is not sandboxed: on the\n"
-                  "robot it runs with the rights of the student's own myRIO user.\n"
-                  "Run it here with: qemu-arm -cpu cortex-a9 FILE --serial /dev/ttyX");
-    p.positional("CONTROLLER", "the .c file that defines KobukiNavigationStatechart(), or a "
-                               "statechart (.scxml): its generated C is built", 0, 1);
-    p.value("-o", "FILE", "the binary to write (default: kobuki-robot beside CONTROLLER)");
-    p.value("--output", "FILE", "same as -o");
-    addToolchainOptions(p);
-    p.flag("--list-toolchains", "print the detected cross compilers and exit");
-    p.flag("--verbose", "print the compiler command");
-    // ArgParser takes long options only: map -o to --output.
-    Args mapped;
-    for (const auto &a : args)
-        mapped.push_back(a == "-o" ? "--output" : a);
-    if (!p.parse(mapped))
-        return usageError("build-robot", p.error());
-    if (p.helpRequested()) {
-        std::cout << p.help();
-        return kExitOk;
-    }
-    if (p.has("--list-toolchains")) {
-        auto all = detectToolchains();
-        if (all.empty())
-            std::cout << "no ARM cross compiler found (install gcc-arm-linux-gnueabi and "
-                         "libc6-dev-armel-cross, or NI's Linux RT toolchain)\n";
-        for (const auto &t : all)
-            std::cout << t.label << (t.sysroot.empty() ? "" : "  sysroot " + t.sysroot) << '\n';
-        return kExitOk;
-    }
-    if (p.positionals().empty())
-        return usageError("build-robot", "missing CONTROLLER (see --help)");
-    const std::string controller = p.positionals()[0];
-    std::string output = p.get("--output").value_or("");
-    if (output.empty())
-        output = (QFileInfo(QString::fromStdString(controller)).absolutePath() + "/kobuki-robot").toStdString();
-    RobotBuildResult r;
-    if (!buildFromArgs(p, controller, output, r))
-        return kExitUsage;
-    if (p.has("--verbose")) {
-        for (const auto &a : r.command)
-            std::cout << a << ' ';
-        std::cout << '\n';
-    }
-    std::printf("built %s (%lld KiB, static ARMv7 soft-float) from %zu sources in %.2f s\n",
-                output.c_str(), (long long)(QFileInfo(QString::fromStdString(output)).size() / 1024),
-                r.sources.size(), r.elapsed_s);
-    return kExitOk;
-}
 
 int cmdDeploy(const Args &args)
 {
@@ -338,9 +227,9 @@ int cmdDeploy(const Args &args)
         if (p.positionals().empty())
             return usageError("deploy", "missing CONTROLLER (or --binary FILE; see --help)");
         binary = (buildDir.path() + "/kobuki-robot").toStdString();
-        RobotBuildResult r;
+        ks::student_build::RobotProgramBuild r;
         std::fprintf(stderr, "[build] %s\n", p.positionals()[0].c_str());
-        if (!buildFromArgs(p, p.positionals()[0], binary, r))
+        if (!buildRobotFromArgs(p, p.positionals()[0], binary, r))
             return kExitUsage;
         std::fprintf(stderr, "[build] %.2f s\n", r.elapsed_s);
     }

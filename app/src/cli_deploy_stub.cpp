@@ -1,4 +1,5 @@
-// cli_deploy_stub.cpp - 'build-robot' and 'deploy' in a build configured with KS_BUILD_DEPLOY=OFF.
+// cli_deploy_stub.cpp - 'deploy' in a build configured with KS_BUILD_DEPLOY=OFF (build-robot works there too:
+// cli_build_robot.cpp calls ks::student_build directly).
 #include "cli.h"
 
 #include <iostream>
@@ -17,7 +18,6 @@ int notBuilt(const char *command)
 
 } // namespace
 
-int cmdBuildRobot(const Args &) { return notBuilt("build-robot"); }
 int cmdDeploy(const Args &) { return notBuilt("deploy"); }
 
 } // namespace ks::app
