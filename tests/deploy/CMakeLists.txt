@@ -16,7 +16,7 @@ ks_add_gtest(ks_deploy_tests
 if(TARGET ks_virtual_kobuki AND TARGET kobuki-robot)
   ks_add_gtest(ks_deploy_hil_tests
     SOURCES virtual_kobuki_test.cpp deploy_hil_test.cpp robot_log_hil_test.cpp ${PROJECT_SOURCE_DIR}/resources/controllers/template.c
-    LIBS ks::virtual_kobuki ks::deploy ks_test_sshd)
+    LIBS ks::virtual_kobuki ks::sim ks::deploy ks_test_sshd)   # ks::sim: robot_log_hil_test (ks/sim/robot_log.h)
   target_compile_definitions(ks_deploy_hil_tests PRIVATE
     KS_HOST_ROBOT="$<TARGET_FILE:kobuki-robot>"
     KS_STUDIO="$<TARGET_FILE:kobuki-studio>")
