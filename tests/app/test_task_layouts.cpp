@@ -64,6 +64,7 @@ TEST(TaskLayouts, EachTaskShowsWhatItNeedsAndKeepsWhatTheStudentChanged)
     EXPECT_EQ(tasks->current(), Task::Edit) << "Ctrl+1 did not switch to the Edit layout";
     EXPECT_FALSE(onScreen(w.get(), "simulationDock")) << "the Edit layout still shows the simulation";
     EXPECT_FALSE(onScreen(w.get(), "sensorsDock"));
+    EXPECT_FALSE(onScreen(w.get(), "testsDock")) << "the Tests panel (right of the editor) takes the Edit layout's width";
     EXPECT_TRUE(onScreen(w.get(), "consoleDock")) << "the Edit layout hides the console (build messages)";
     const double editShare = editorShare(w.get());
     std::printf("editor width at 1280x720: Run %.0f %%, Edit %.0f %%\n", 100 * runShare, 100 * editShare);

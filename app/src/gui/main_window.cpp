@@ -358,9 +358,9 @@ void MainWindow::createTaskLayouts()
     m_tasks = new TaskLayouts(this);
     // Edit: the editor or the chart gets the width; below it what a build says. Run: everything
     // as built. Debug: what a stop needs. Grade: the lamps with the simulation and the timeline.
+    // (Tests sits beside Requirements on the right: Run and Debug show it, Edit keeps the width.)
     const QStringList below{QStringLiteral("consoleDock"), QStringLiteral("diagnosticsDock"),
-                            QStringLiteral("breakpointsDock"), QStringLiteral("deployDock"),
-                            QStringLiteral("testsDock")};
+                            QStringLiteral("breakpointsDock"), QStringLiteral("deployDock")};
     m_tasks->setPreset(Task::Edit, {below, {QStringLiteral("consoleDock")}});
     QStringList all;
     for (QDockWidget *d : findChildren<QDockWidget *>(Qt::FindDirectChildrenOnly))
