@@ -9,7 +9,7 @@ ks_add_gtest(test_app_gui
           test_requirements.cpp test_chart_tab.cpp test_chart_document.cpp test_chart_flow.cpp test_documents.cpp
           test_play_clicks.cpp test_open_file.cpp test_window_fit.cpp test_first_steps.cpp test_grade_view.cpp
           test_plot_panel.cpp test_value_panels.cpp
-          test_task_layouts.cpp
+          test_task_layouts.cpp test_console.cpp
           test_debug.cpp   # ---- debugging ----
           test_tests_panel.cpp   # ---- scenario tests ----
   LIBS ks::app_gui Qt6::Test QCustomPlot::QCustomPlot)

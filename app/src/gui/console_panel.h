@@ -16,6 +16,12 @@ public:
     void appendLine(const QString &text, Kind kind = Kind::Output, double t_s = -1.0);
     /** Every line appended so far as plain text (tests and copy). */
     QString plainText() const { return toPlainText(); }
+    /** Long lines wrap at the panel's width (off by default: a table's rows stay rows; context menu). */
+    void setWrapLines(bool on);
+    bool wrapsLines() const { return lineWrapMode() != QPlainTextEdit::NoWrap; }
+
+protected:
+    void contextMenuEvent(QContextMenuEvent *event) override;
 };
 
 } // namespace ks::app
