@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QDir>
 #include <QFile>
@@ -231,4 +232,36 @@ TEST(GradeView, BothProfilesBoxListsWhatFailsInOneProfileOnlyAndIsRemembered)
     EXPECT_TRUE(again->requirementsPanel()->bothProfiles()) << "the check box forgot its setting";
     again->requirementsPanel()->setBothProfiles(false);
     EXPECT_FALSE(QSettings().value(QStringLiteral("grade/bothProfiles")).toBool());
+}
+
+// #17 item 5: grading while the live run goes on. The live monitors must not turn the graded lamps
+// back to grey (pending) as soon as the next rows arrive.
+TEST(GradeView, AGradeDuringALiveRunKeepsItsLampsWhileTheRunGoesOn)
+{
+    QTemporaryDir dir;
+    auto w = ks::app::test::makeTestWindow();
+    ASSERT_TRUE(w->newFromTemplate(dir.filePath("ws")));
+    RunController *run = w->runController();
+    w->setSpeed(1.0);
+    w->buildAndRun();
+    ASSERT_TRUE(waitFor([&] { return run->phase() == RunController::Phase::Running; }, 90000));
+    ks::app::test::clickPlay(w->simView());   // the robot drives: the live lamps change as it goes
+    w->setGradeScope({QStringLiteral("obstacle-front")}, 1);
+    QSignalSpy finished(w.get(), &MainWindow::gradeFinished);
+    ASSERT_TRUE(waitFor([&] { return w->requirementsPanel()->gradeButton()->isEnabled(); }, 20000));
+    w->startGrade();
+    ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 300000)) << "grading never finished";
+    ASSERT_EQ(run->phase(), RunController::Phase::Running) << "the live run did not go on during the grade";
+
+    const QList<RequirementLamp> graded = w->requirementsPanel()->lamps();
+    const RequirementLamp *failed = lamp(graded, QStringLiteral("R2c-v"));
+    ASSERT_NE(failed, nullptr);
+    ASSERT_EQ(failed->status, RequirementLamp::Status::Failed) << "the graded report is not shown";
+    const size_t rowsAtGrade = run->rows().size();
+    ASSERT_TRUE(waitFor([&] { return run->rows().size() > rowsAtGrade + 25; }, 60000))
+        << "the live run stopped adding rows after the grade";
+    QApplication::processEvents();
+    EXPECT_EQ(w->requirementsPanel()->lamps(), graded)
+        << "the live run replaced the graded lamps " << run->rows().size() - rowsAtGrade << " rows after the grade";
+    run->stop();
 }
